@@ -45,7 +45,11 @@ add_library(airplane_lib
   src/paper.cpp
   src/rule.cpp
   src/state.cpp
-  src/study.cpp
+  src/spec_edit.cpp
+  src/study/cases.cpp
+  src/study/convergence.cpp
+  src/study/neutral_dihedral.cpp
+  src/study/planforms.cpp
   src/trim.cpp
   src/io/airfoil_file.cpp
   src/io/atomic_file.cpp
@@ -53,10 +57,14 @@ add_library(airplane_lib
   src/io/initial_file.cpp
   src/io/json.cpp
   src/io/model_file.cpp
+  src/io/overrides.cpp
+  src/io/ranges.cpp
   src/io/report.cpp
   src/io/svg.cpp
   src/io/text_file.cpp
   src/io/toml_fields.cpp
+  src/io/toml_parse.cpp
+  src/io/units_table.cpp
 )
 add_library(airplane::airplane ALIAS airplane_lib)
 target_compile_features(airplane_lib PUBLIC cxx_std_20)

@@ -19,8 +19,7 @@ using namespace airplane;
 // The bundled model, its wing cut into `wing_strips` strips a side (the masses spread evenly
 // over them), so that the panel count is 2 * wing_strips + 4.
 Airframe fine_strip_model(int wing_strips) {
-  const ModelSource s = ModelSource::read(resolve_model("cessna150"));
-  AirframeSpec spec = s.spec();
+  AirframeSpec spec = read_model(resolve_model("cessna150"));
   for (SurfaceSpec& w : spec.surfaces) {
     if (w.role != SurfaceRole::wing) continue;
     double total = 0.0;
@@ -32,7 +31,7 @@ Airframe fine_strip_model(int wing_strips) {
 }
 
 const Airframe& model() {
-  static const Airframe af = compile(ModelSource::read(resolve_model("cessna150")).spec());
+  static const Airframe af = compile(read_model(resolve_model("cessna150")));
   return af;
 }
 
@@ -103,16 +102,50 @@ BENCHMARK(BM_TableA1Workload)->Unit(benchmark::kMillisecond);
 
 // The note's 9-case dihedral sweep (trim, linearise, fly 100 s each) on 1 and 2 threads.
 void BM_Sweep9(benchmark::State& st) {
-  const ModelSource s = ModelSource::read(resolve_model("cessna150"));
-  std::vector<std::vector<Override>> cases;
+  const AirframeSpec s = read_model(resolve_model("cessna150"));
+  std::vector<std::vector<SpecEdit>> cases;
   std::vector<double> values;
   for (int g = 0; g <= 8; ++g) {
-    cases.push_back(dihedral_overrides(s, g));
+    cases.push_back(dihedral_edits(s, g * units::deg, {"bench"}));
     values.push_back(g);
   }
   for (auto _ : st) benchmark::DoNotOptimize(run_cases(s, cases, values, StudyOptions{}, static_cast<int>(st.range(0))));
 }
 BENCHMARK(BM_Sweep9)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Reading and checking the bundled model file into a spec: what every evaluation of a
+// neutral-dihedral search cost when studies re-parsed the model's text for each configuration.
+void BM_ReadModel(benchmark::State& st) {
+  const auto path = resolve_model("cessna150");
+  for (auto _ : st) benchmark::DoNotOptimize(read_model(path));
+}
+BENCHMARK(BM_ReadModel)->Unit(benchmark::kMicrosecond);
+
+// One evaluation of a neutral-dihedral search: the spec copied with the wing's dihedral
+// edited, compiled, trimmed, linearised and its modes found; no parsing.
+void BM_NeutralDihedralEvaluation(benchmark::State& st) {
+  const AirframeSpec s = read_model(resolve_model("cessna150"));
+  double g = 6.0;
+  for (auto _ : st) {
+    benchmark::DoNotOptimize(spiral_at_dihedral(s, g * units::deg, 5000.0 * units::ft));
+    g = g == 6.0 ? 6.5 : 6.0;  // not the same configuration twice in a row
+  }
+}
+BENCHMARK(BM_NeutralDihedralEvaluation)->Unit(benchmark::kMicrosecond);
+
+// Its parts: the spec edited and compiled (trim and modes are BM_Trim's and the rest).
+void BM_EditAndCompile(benchmark::State& st) {
+  const AirframeSpec s = read_model(resolve_model("cessna150"));
+  for (auto _ : st)
+    benchmark::DoNotOptimize(compile(with_dihedral(s, 6.0 * units::deg, {"bench"})));
+}
+BENCHMARK(BM_EditAndCompile)->Unit(benchmark::kMicrosecond);
+
+void BM_Trim(benchmark::State& st) {
+  const Airframe& af = model();
+  for (auto _ : st) benchmark::DoNotOptimize(trim(af, 5000.0 * units::ft));
+}
+BENCHMARK(BM_Trim)->Unit(benchmark::kMicrosecond);
 
 // The machine's own ceiling for the sweep's speed-up: the same fixed amount of independent
 // arithmetic per thread (nothing shared, no memory traffic) on 1 and 2 threads. With two

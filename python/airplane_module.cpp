@@ -254,15 +254,15 @@ std::vector<double> sweep_values(const py::handle& spec) {
 
 class Model {
  public:
-  Model(const fs::path& file, std::vector<Override> overrides)
-      : source_(ModelSource::read(file)), base_(std::move(overrides)) {
-    const AirframeSpec spec = source_.spec(base_);
-    description_ = spec.description;
-    name_ = compile(spec).name;
+  Model(const fs::path& file, const std::vector<Override>& overrides) {
+    const AirframeSpec read = read_model(file);
+    spec_ = edited(read, resolve_overrides(read, overrides));
+    description_ = spec_.description;
+    name_ = compile(spec_).name;
   }
 
   const std::string& name() const { return name_; }
-  const std::string& file() const { return source_.file(); }
+  const std::string& file() const { return spec_.where.file; }
   const std::string& description() const { return description_; }
 
   std::string repr() const { return fmt::format("<airplane.Model '{}' from '{}'>", name_, file()); }
@@ -373,22 +373,22 @@ class Model {
       throw InputError({"threads"},
                        fmt::format("expected 0 (all cores) or more, found {}", threads));
     const std::vector<double> values = sweep_values(dihedral_deg);
-    std::vector<std::vector<Override>> cases;
-    for (double g : values) cases.push_back(with_dihedral(g));
+    std::vector<std::vector<SpecEdit>> cases;
+    for (double g : values) cases.push_back(dihedral_edits_of(g));
     StudyOptions so;
     so.altitude = h;
     std::vector<CaseResult> results;
     NeutralDihedral n;
     {
       py::gil_scoped_release unlocked;
-      results = run_cases(source_, cases, values, so, threads);
+      results = run_cases(spec_, cases, values, so, threads);
       const auto [lo, hi] = std::minmax_element(values.begin(), values.end());
-      n = neutral_dihedral(source_, base_, *lo, *hi, so.altitude);
+      n = neutral_dihedral(spec_, *lo * u::deg, *hi * u::deg, so.altitude);
     }
     py::list out_cases;
     for (const CaseResult& c : results) out_cases.append(case_dict(c, name_));
     py::dict d("model"_a = file(), "cases"_a = out_cases,
-               "neutral_dihedral_deg"_a = n.dihedral_deg);
+               "neutral_dihedral_deg"_a = n.dihedral / u::deg);
     if (!n.found) d["neutral_dihedral_note"] = n.message;
     return d;
   }
@@ -413,18 +413,16 @@ class Model {
  private:
   // The airframe compiled with the wing dihedral replaced, when given.
   Airframe airframe(std::optional<double> dihedral_deg) const {
-    return compile(source_.spec(dihedral_deg ? with_dihedral(check_dihedral(*dihedral_deg)) : base_));
+    return compile(dihedral_deg ? edited(spec_, dihedral_edits_of(check_dihedral(*dihedral_deg)))
+                                : spec_);
   }
 
-  // The model's own overrides (load(set=...)), then the dihedral.
-  std::vector<Override> with_dihedral(double dihedral_deg) const {
-    std::vector<Override> o = base_;
-    for (const Override& d : dihedral_overrides(source_, dihedral_deg, "dihedral_deg")) o.push_back(d);
-    return o;
+  // The edits of the wing dihedral on top of the model's own (load(set=...)).
+  std::vector<SpecEdit> dihedral_edits_of(double dihedral_deg) const {
+    return resolve_overrides(spec_, dihedral_overrides(spec_, dihedral_deg, "dihedral_deg"));
   }
 
-  ModelSource source_;
-  std::vector<Override> base_;
+  AirframeSpec spec_;  // the model file's, with load(set=...) applied
   std::string name_;
   std::string description_;
 };

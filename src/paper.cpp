@@ -14,6 +14,7 @@
 #include "airplane/io/atomic_file.hpp"
 #include "airplane/io/csv.hpp"
 #include "airplane/io/json.hpp"
+#include "airplane/io/model_file.hpp"
 #include "airplane/io/report.hpp"
 #include "airplane/io/svg.hpp"
 #include "airplane/models.hpp"
@@ -26,6 +27,8 @@ namespace {
 
 namespace fs = std::filesystem;
 namespace u = units;
+
+double neutral_deg(const NeutralDihedral& n) { return n.dihedral / u::deg; }
 
 // The note's own numbers, as printed (with NOTES.md's readings of the misprints).
 namespace note {
@@ -176,8 +179,9 @@ PaperResult write_paper(const PaperOptions& o) {
   // The model.
   stage("reading the model");
   const std::string model_file = o.model.empty() ? resolve_model(default_model).string() : o.model;
-  const ModelSource source = ModelSource::read(model_file);
-  const Airframe base = compile(source.spec(o.overrides));
+  const AirframeSpec file_spec = read_model(model_file);
+  const AirframeSpec spec = edited(file_spec, resolve_overrides(file_spec, o.overrides));
+  const Airframe base = compile(spec);
   std::vector<std::string> planform_files = o.planform_models;
   if (planform_files.empty())
     for (const char* m : {"cessna150", "cessna150-elliptic", "cessna150-triangular"})
@@ -186,15 +190,14 @@ PaperResult write_paper(const PaperOptions& o) {
   // The sweep of Fig. 4: the note's run at 0 ... 8 deg in 1 deg steps.
   stage("sweeping the dihedral (Fig. 2-4)");
   std::vector<double> dihedrals;
-  std::vector<std::vector<Override>> cases;
+  std::vector<std::vector<SpecEdit>> cases;
   for (int g = 0; g <= 8; ++g) {
     dihedrals.push_back(g);
-    cases.push_back(o.overrides);
-    for (const Override& d : dihedral_overrides(source, g)) cases.back().push_back(d);
+    cases.push_back(resolve_overrides(spec, dihedral_overrides(spec, g)));
   }
   StudyOptions so;
   so.altitude = o.altitude;
-  const std::vector<CaseResult> sweep = run_cases(source, cases, dihedrals, so, o.threads, o.cancel);
+  const std::vector<CaseResult> sweep = run_cases(spec, cases, dihedrals, so, o.threads, o.cancel);
   if (sweep.size() != cases.size()) throw RuntimeFailure("cancelled");
   for (const CaseResult& c : sweep)
     if (!c.ok) throw RuntimeFailure(fmt::format("dihedral {} deg: {}", c.value, c.error));
@@ -202,22 +205,26 @@ PaperResult write_paper(const PaperOptions& o) {
   const CaseResult& eight = *case_at(sweep, 8.0);
 
   stage("finding the neutral dihedral");
-  const NeutralDihedral neutral = neutral_dihedral(source, o.overrides, 0.0, 8.0, o.altitude);
-  const SteadyTurnDihedral turn = steady_turn_dihedral(source, o.altitude, o.overrides);
+  const NeutralDihedral neutral = neutral_dihedral(spec, 0.0, 8.0 * u::deg, o.altitude);
+  const SteadyTurnDihedral turn = steady_turn_dihedral(spec, o.altitude);
   const RuleReport rule = rule_report(base, flat.trim);
   // The derivatives behind the rule: the model's, by surface, and the note's estimates.
   const LateralDerivatives all0 = lateral_derivatives(base, flat.trim);
   const LateralDerivatives wing0 = lateral_derivatives(base, flat.trim, SurfaceRole::wing);
   const LateralDerivatives fin0 = lateral_derivatives(base, flat.trim, SurfaceRole::fin);
   const NoteDerivatives est = note_derivatives(base, flat.trim);
-  std::vector<Override> one_deg_overrides = o.overrides;
-  for (const Override& d : dihedral_overrides(source, 1.0)) one_deg_overrides.push_back(d);
-  const Airframe one_deg = compile(source.spec(one_deg_overrides));
+  const Airframe one_deg =
+      compile(edited(spec, resolve_overrides(spec, dihedral_overrides(spec, 1.0))));
   const double dihedral_effect =
       lateral_derivatives(one_deg, trim(one_deg, o.altitude), SurfaceRole::wing).L_beta / u::deg;
 
   stage("Section IV: planforms");
-  const std::vector<PlanformResult> planforms = planform_study(planform_files, o.altitude, o.threads, o.overrides);
+  std::vector<AirframeSpec> planform_specs;
+  for (const std::string& f : planform_files) {
+    const AirframeSpec s = read_model(f);
+    planform_specs.push_back(edited(s, resolve_overrides(s, o.overrides)));
+  }
+  const std::vector<PlanformResult> planforms = planform_study(planform_specs, o.altitude, o.threads);
 
   stage("Table A1: the step-size study");
   ConvergenceOptions co;
@@ -296,7 +303,7 @@ PaperResult write_paper(const PaperOptions& o) {
     JsonWriter j;
     j.begin_object().key("cases").begin_array();
     for (const CaseResult& c : sweep) write_json(j, c, "dihedral_deg");
-    j.end_array().field("neutral_dihedral_deg", neutral.dihedral_deg).end_object();
+    j.end_array().field("neutral_dihedral_deg", neutral_deg(neutral)).end_object();
     out.text("sweep-full.json", j.str() + "\n");
   }
 
@@ -308,7 +315,7 @@ PaperResult write_paper(const PaperOptions& o) {
                  {"Γ0, eq. (17) as printed (b = 30 ft), deg", note::gamma0_eq17_deg, rule.gamma0_eq17_as_printed / u::deg},
                  {"Γ0, eq. (17) with b = 33.3 ft, deg", std::string("–"), rule.gamma0_eq17_model_span / u::deg},
                  {"Γ0, rule with the model's κ, b, l_f, α_w, deg", std::string("–"), rule.model.gamma0 / u::deg},
-                 {"Γ0 simulated (spiral eigenvalue = 0), deg", std::string("between 6 and 8"), neutral.dihedral_deg}};
+                 {"Γ0 simulated (spiral eigenvalue = 0), deg", std::string("between 6 and 8"), neutral_deg(neutral)}};
   out.table(rule_t);
   {
     JsonWriter j;
@@ -322,8 +329,8 @@ PaperResult write_paper(const PaperOptions& o) {
   for (const PlanformResult& p : planforms)
     planform_t.rows.push_back({p.model, std::string(to_string(p.planform)), p.kappa_exact, p.kappa_model,
                                p.gamma0_rule / u::deg, p.gamma0_rule_model / u::deg,
-                               p.neutral.dihedral_deg,
-                               p.neutral.dihedral_deg / planforms.front().neutral.dihedral_deg,
+                               neutral_deg(p.neutral),
+                               neutral_deg(p.neutral) / neutral_deg(planforms.front().neutral),
                                p.kappa_exact / planforms.front().kappa_exact});
   out.table(planform_t);
 
@@ -353,9 +360,9 @@ PaperResult write_paper(const PaperOptions& o) {
   chain.rows = {{"eq. (17) as printed: κ = 2/3, b = 30 ft", rule.gamma0_eq17_as_printed / u::deg},
                 {"with the note's span b = 33.3 ft", rule.gamma0_eq17_model_span / u::deg},
                 {"with the κ of 4 strips a side and the model's trim", rule.model.gamma0 / u::deg},
-                {"the model's own derivatives, turn flown body-level (θ = 0)", turn.level.dihedral_deg},
-                {"… in the glide's attitude θ (steady-turn criterion)", turn.with_attitude.dihedral_deg},
-                {"simulation: spiral eigenvalue = 0", neutral.dihedral_deg}};
+                {"the model's own derivatives, turn flown body-level (θ = 0)", neutral_deg(turn.level)},
+                {"… in the glide's attitude θ (steady-turn criterion)", neutral_deg(turn.with_attitude)},
+                {"simulation: spiral eigenvalue = 0", neutral_deg(neutral)}};
   out.table(chain);
 
   Table deriv{"derivatives", "Lateral derivatives at trim (Γ = 0): the note's estimates and the model's",
@@ -420,7 +427,7 @@ PaperResult write_paper(const PaperOptions& o) {
       return PlotSeries{label, {x, x}, {lo, hi}, color, true, true, Marker::none, 1.5};
     };
     p.series = {eig, fit,
-                vertical(neutral.dihedral_deg, fmt::format("simulated Γ0 = {:.2f}°", neutral.dihedral_deg), 3),
+                vertical(neutral_deg(neutral), fmt::format("simulated Γ0 = {:.2f}°", neutral_deg(neutral)), 3),
                 vertical(rule.gamma0_eq17_as_printed / u::deg,
                          fmt::format("eq. (17) as printed: {:.2f}°", rule.gamma0_eq17_as_printed / u::deg), 4),
                 vertical(rule.model.gamma0 / u::deg,
@@ -464,7 +471,7 @@ PaperResult write_paper(const PaperOptions& o) {
     PlotSeries rl{"rule of thumb, eq. (1)", {}, {}, 1, true, true, Marker::square, 1.5};
     for (const PlanformResult& pl : planforms) {
       sim.x.push_back(pl.kappa_model);
-      sim.y.push_back(pl.neutral.dihedral_deg);
+      sim.y.push_back(neutral_deg(pl.neutral));
       rl.x.push_back(pl.kappa_model);
       rl.y.push_back(pl.gamma0_rule_model / u::deg);
     }
@@ -556,7 +563,7 @@ PaperResult write_paper(const PaperOptions& o) {
                    "Ours: the spiral eigenvalue crosses zero at <b>{:.2f}°</b>; in the nonlinear runs "
                    "r(100 s) {}. Where |eigenvalue| &gt; 0.005/s the growth rate fitted to ln|r| of the "
                    "nonlinear run agrees with the linear eigenvalue within {:.1f}%.</div>\n",
-                   neutral.dihedral_deg, crossing, 100 * worst_fit);
+                   neutral_deg(neutral), crossing, 100 * worst_fit);
   h += "</div></div>\n<div class=\"scroll\">" + html_table(sweep_t, 4) + "</div>\n";
   h += "<h2>The spiral eigenvalue and the rule of thumb</h2>\n<div class=\"pair\">" +
        html_figure("fig-spiral-eigenvalue.svg", "Spiral eigenvalue against dihedral, with the rule's Γ0.") +
@@ -579,12 +586,12 @@ PaperResult write_paper(const PaperOptions& o) {
       "eigenvalue's root {:.2f}° (docs/comparison.md).</p></div></div>\n",
       100 * (all0.N_r / all0.N_beta / est.N_r_over_N_beta - 1), fin0.L_beta / fin0.N_beta,
       100 * (dihedral_effect / est.dL_beta_dGamma - 1), 100 * (wing0.L_r / est.L_r - 1),
-      turn.level.dihedral_deg, t0.theta / u::deg, turn.with_attitude.dihedral_deg, neutral.dihedral_deg);
+      neutral_deg(turn.level), t0.theta / u::deg, neutral_deg(turn.with_attitude), neutral_deg(neutral));
   h += "<h2>Section IV in simulation: planforms</h2>\n<div class=\"pair\">" +
        html_figure("fig-planforms.svg", "Simulated neutral dihedral and the rule, against the model's κ.") + "<div>";
   double worst_ratio = 0.0;
   for (const PlanformResult& p : planforms)
-    worst_ratio = std::max(worst_ratio, std::abs((p.neutral.dihedral_deg / planforms.front().neutral.dihedral_deg) /
+    worst_ratio = std::max(worst_ratio, std::abs((neutral_deg(p.neutral) / neutral_deg(planforms.front().neutral)) /
                                                  (p.kappa_exact / planforms.front().kappa_exact) - 1));
   h += fmt::format("<div class=\"why\">The note derived κ for other planforms but simulated only the "
                    "rectangular wing. In simulation the ratio Γ0(planform)/Γ0(rectangular) follows "
@@ -623,7 +630,7 @@ PaperResult write_paper(const PaperOptions& o) {
 
   PaperResult r;
   r.files = out.files();
-  r.neutral_dihedral_deg = neutral.dihedral_deg;
+  r.neutral_dihedral_deg = neutral_deg(neutral);
   r.rule_gamma0_deg = rule.model.gamma0 / u::deg;
   return r;
 }

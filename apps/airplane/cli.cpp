@@ -143,15 +143,20 @@ void add_model_options(CLI::App* cmd, ModelOptions& o, bool dihedral) {
   cmd->add_flag("--json", o.json, "print one JSON object on stdout");
 }
 
+AirframeSpec read_edited(const std::string& model, const std::vector<Override>& overrides) {
+  const AirframeSpec file = read_model(resolve_model(model));
+  return edited(file, resolve_overrides(file, overrides));
+}
+
 LoadedModel load(const ModelOptions& o) {
-  ModelSource source = ModelSource::read(resolve_model(o.model));
+  const AirframeSpec file = read_model(resolve_model(o.model));
   std::vector<Override> overrides = set_overrides(o.set);
   // --dihedral-deg after --set: it is the more specific of the two.
   if (o.dihedral_deg)
-    for (const Override& d : dihedral_overrides(source, *o.dihedral_deg)) overrides.push_back(d);
-  AirframeSpec spec = source.spec(overrides);
+    for (const Override& d : dihedral_overrides(file, *o.dihedral_deg)) overrides.push_back(d);
+  AirframeSpec spec = edited(file, resolve_overrides(file, overrides));
   Airframe af = compile(spec);
-  return {std::move(source), std::move(overrides), std::move(spec), std::move(af)};
+  return {std::move(spec), std::move(af)};
 }
 
 Progress::Progress(std::string label, std::size_t total)

@@ -48,6 +48,10 @@ void add_set_option(CLI::App* cmd, std::vector<std::string>& set);
 /// The --set values as overrides (origin "--set"). Throws InputError for a malformed one.
 std::vector<Override> set_overrides(const std::vector<std::string>& set);
 
+/// The model file (or bundled model) `model` read, with `overrides` resolved against it and
+/// applied. Throws InputError.
+AirframeSpec read_edited(const std::string& model, const std::vector<Override>& overrides);
+
 /// The options every model-based subcommand shares.
 struct ModelOptions {
   std::string model = default_model;
@@ -59,9 +63,7 @@ void add_model_options(CLI::App* cmd, ModelOptions& o, bool dihedral = true);
 
 /// A model read from its file, with the command line's overrides applied and compiled.
 struct LoadedModel {
-  ModelSource source;
-  std::vector<Override> overrides;
-  AirframeSpec spec;
+  AirframeSpec spec;  ///< with --set and --dihedral-deg applied
   Airframe airframe;
 };
 LoadedModel load(const ModelOptions& o);

@@ -19,9 +19,11 @@ struct Options {
 };
 
 int run(const Options& o) {
-  std::vector<std::string> files;
-  for (const std::string& m : o.models) files.push_back(resolve_model(m).string());
-  const std::vector<PlanformResult> res = planform_study(files, o.altitude_ft * u::ft, o.threads, set_overrides(o.set));
+  // --set applies to every model, resolved against each.
+  const std::vector<Override> set = set_overrides(o.set);
+  std::vector<AirframeSpec> models;
+  for (const std::string& m : o.models) models.push_back(read_edited(m, set));
+  const std::vector<PlanformResult> res = planform_study(models, o.altitude_ft * u::ft, o.threads);
   const PlanformResult& ref = res.front();
   if (o.json) {
     JsonWriter j;
@@ -33,8 +35,8 @@ int run(const Options& o) {
       j.field("kappa_exact", p.kappa_exact).field("kappa_model", p.kappa_model);
       j.field("gamma0_rule_deg", p.gamma0_rule / u::deg);
       j.field("gamma0_rule_model_kappa_deg", p.gamma0_rule_model / u::deg);
-      j.field("gamma0_simulated_deg", p.neutral.dihedral_deg);
-      j.field("ratio_simulated", p.neutral.dihedral_deg / ref.neutral.dihedral_deg);
+      j.field("gamma0_simulated_deg", p.neutral.dihedral / u::deg);
+      j.field("ratio_simulated", p.neutral.dihedral / ref.neutral.dihedral);
       j.field("ratio_kappa_exact", p.kappa_exact / ref.kappa_exact);
       j.field("ratio_kappa_model", p.kappa_model / ref.kappa_model);
       j.end_object();
@@ -50,7 +52,7 @@ int run(const Options& o) {
   for (const PlanformResult& p : res)
     fmt::print("  {:<24} {:8.4f} {:8.4f} {:10.3f} {:10.3f} {:10.3f} {:10.3f} {:10.3f}\n", p.model,
                p.kappa_exact, p.kappa_model, p.gamma0_rule / u::deg, p.gamma0_rule_model / u::deg,
-               p.neutral.dihedral_deg, p.neutral.dihedral_deg / ref.neutral.dihedral_deg,
+               p.neutral.dihedral / u::deg, p.neutral.dihedral / ref.neutral.dihedral,
                p.kappa_exact / ref.kappa_exact);
   return 0;
 }

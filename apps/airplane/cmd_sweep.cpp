@@ -38,10 +38,12 @@ struct Plan {
   std::string value_key;  // "dihedral_deg" or the --param key
   bool dihedral = true;
   std::vector<double> values;
-  std::vector<std::vector<Override>> cases;
+  std::vector<std::vector<SpecEdit>> cases;  // edits of the model file's spec
 };
 
-Plan plan_of(const Options& o, const ModelSource& source, const std::vector<Override>& base,
+// Each case's overrides (--set, then the swept value) resolved against the file's spec: all
+// bad input is found here, before any case runs.
+Plan plan_of(const Options& o, const AirframeSpec& file, const std::vector<Override>& base,
              const Shard& shard) {
   const std::size_t max_cases =
       shard.count == 1 ? max_cases_per_run
@@ -74,12 +76,12 @@ Plan plan_of(const Options& o, const ModelSource& source, const std::vector<Over
   for (std::size_t i = begin; i < end; ++i) {
     std::vector<Override> c = base;
     if (p.dihedral) {
-      for (const Override& d : dihedral_overrides(source, all[i])) c.push_back(d);
+      for (const Override& d : dihedral_overrides(file, all[i])) c.push_back(d);
     } else {
       c.push_back({p.value_key, all[i], "--param"});
     }
     p.values.push_back(all[i]);
-    p.cases.push_back(std::move(c));
+    p.cases.push_back(resolve_overrides(file, c));
   }
   return p;
 }
@@ -105,7 +107,8 @@ void print_table(const std::string& file, const Plan& p, const std::vector<CaseR
     fmt::print("  {:10.4g} {:12.6f} {:12.6f} {:6.1f}% {:12.4e} {:12.4e}", c.value, c.spiral,
                c.fit.rate, diff, yaw_rate_at(c, 50.0), yaw_rate_at(c, 100.0));
     if (!p.dihedral) {
-      if (c.neutral.found) fmt::print("  {:8.2f} deg", c.neutral.dihedral_deg);
+      if (c.neutral.found)
+        fmt::print("  {:8.2f} deg", c.neutral.dihedral / u::deg);
       else fmt::print("  not found");
     }
     fmt::print("\n");
@@ -115,10 +118,9 @@ void print_table(const std::string& file, const Plan& p, const std::vector<CaseR
 int run(const Options& o) {
   // Everything that can be bad input is checked before any case runs.
   const Shard shard = parse_shard(o.shard);
-  const ModelSource source = ModelSource::read(resolve_model(o.model));
+  const AirframeSpec model = read_model(resolve_model(o.model));
   const std::vector<Override> base = set_overrides(o.set);
-  const Plan plan = plan_of(o, source, base, shard);
-  for (const std::vector<Override>& c : plan.cases) (void)source.spec(c);
+  const Plan plan = plan_of(o, model, base, shard);
   StudyOptions so;
   so.altitude = o.altitude_ft * u::ft;
   so.neutral_dihedral = !plan.dihedral;
@@ -133,14 +135,15 @@ int run(const Options& o) {
   // search is sequential (Brent's method), so it runs beside the cases unless --threads 1.
   const auto find_neutral = [&] {
     const std::vector<double> all = parse_range(o.dihedral, "--dihedral-deg", max_cases_total);
-    return neutral_dihedral(source, base, all.front(), all.back(), so.altitude);
+    return neutral_dihedral(edited(model, resolve_overrides(model, base)), all.front() * u::deg,
+                            all.back() * u::deg, so.altitude);
   };
   std::future<NeutralDihedral> beside;
   if (plan.dihedral && o.threads != 1) beside = std::async(std::launch::async, find_neutral);
   std::vector<CaseResult> results;
   {
     Progress progress("sweep", plan.cases.size());
-    results = run_cases(source, plan.cases, plan.values, so, o.threads, &interrupt.flag(),
+    results = run_cases(model, plan.cases, plan.values, so, o.threads, &interrupt.flag(),
                         [&](std::size_t done) { progress.update(done); });
   }
   const bool interrupted = interrupt.interrupted();
@@ -157,7 +160,7 @@ int run(const Options& o) {
   if (o.json) {
     JsonWriter j;
     j.begin_object();
-    j.field("model", source.file());
+    j.field("model", model.where.file);
     if (!plan.dihedral) j.field("parameter", plan.value_key);
     if (shard.count > 1) {
       j.key("shard").begin_object();
@@ -168,7 +171,7 @@ int run(const Options& o) {
     for (const CaseResult& c : results) write_json(j, c, plan.value_key);
     j.end_array();
     if (plan.dihedral && !interrupted) {
-      j.field("neutral_dihedral_deg", n.dihedral_deg);
+      j.field("neutral_dihedral_deg", n.dihedral / u::deg);
       if (!n.found) j.field("neutral_dihedral_note", n.message);
     }
     if (interrupted) j.field("interrupted", true);
@@ -177,10 +180,10 @@ int run(const Options& o) {
   } else if (o.csv) {
     write_csv(std::cout, plan, results, header);
   } else {
-    print_table(source.file(), plan, results);
+    print_table(model.where.file, plan, results);
     if (plan.dihedral && !interrupted) {
       if (n.found)
-        fmt::print("  neutral spiral stability at {:.2f} deg of dihedral\n", n.dihedral_deg);
+        fmt::print("  neutral spiral stability at {:.2f} deg of dihedral\n", n.dihedral / u::deg);
       else
         fmt::print("  neutral dihedral not found: {}\n", n.message);
     }

@@ -69,6 +69,10 @@ struct PanelSpec {
   double chord = 0.0;            ///< m
   Vec3 chord_axis = Vec3::UnitX();   ///< unit, towards the leading edge, datum axes
   Vec3 normal_axis = -Vec3::UnitZ(); ///< unit, the lift direction at zero angle of attack
+  /// rad: the angles the axes were made from with panel_axes(), so that an edit of one keeps
+  /// the other; unused when `explicit_axes`.
+  double incidence = 0.0, dihedral = 0.0;
+  bool explicit_axes = false;    ///< the axes were given as vectors, not as angles
   double mass = 0.0;             ///< kg at the c.p. (0: none)
   SourceLocation where;          ///< the item in its file
   SourceLocation name_where;     ///< its name's value (empty: use `where`)

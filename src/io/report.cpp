@@ -81,7 +81,7 @@ void write_json(JsonWriter& j, const CaseResult& c, const std::string& value_key
   j.field("flight", to_string(c.flight.reason));
   if (!c.flight.ok()) j.field("flight_message", c.flight.message);
   if (c.neutral.evaluations > 0) {
-    j.field("neutral_dihedral_deg", c.neutral.dihedral_deg);
+    j.field("neutral_dihedral_deg", c.neutral.dihedral / u::deg);
     if (!c.neutral.found) j.field("neutral_dihedral_note", c.neutral.message);
   }
   j.key("trim");
@@ -108,7 +108,7 @@ std::string sweep_csv_row(const CaseResult& c, bool neutral) {
                      yaw_rate_at(c, 100.0), c.trim.alpha / u::deg, c.trim.gamma / u::deg,
                      c.trim.cas / u::kt, c.trim.tas / u::kt})
       row += "," + num(v);
-    if (neutral) row += "," + num(c.neutral.dihedral_deg);
+    if (neutral) row += "," + num(c.neutral.dihedral / u::deg);
   } else {
     row += neutral ? ",,,,,,,,," : ",,,,,,,,";
   }

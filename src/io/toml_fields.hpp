@@ -1,58 +1,27 @@
 #pragma once
-// Internal: reading the fields of one TOML table with units in the key names, with errors
-// that say file:line:column, the key, what was expected and what was found, and a check that
-// no key was left unread (a typo must not be ignored silently).
+// Internal: the field reader: the fields of one TOML table with units in the key names, with
+// errors that say file:line:column, the key, what was expected and what was found, and a
+// check that no key was left unread (a typo must not be ignored silently).
 
-#include <map>
+#include <toml++/toml.h>
+
 #include <optional>
 #include <set>
 #include <string>
 #include <string_view>
 #include <vector>
 
-#include <toml++/toml.h>
-
 #include "airplane/error.hpp"
 #include "airplane/math.hpp"
+#include "toml_parse.hpp"
+#include "units_table.hpp"
 
 namespace airplane::io {
-
-/// Physical dimension of a quantity; each has its unit suffixes.
-enum class Dimension { length, area, mass, angle, velocity, angular_rate };
-
-/// A closed interval of allowed SI values with a phrase for messages ("> 0", "within +-90 deg").
-struct Range {
-  double lo = -std::numeric_limits<double>::infinity();
-  double hi = std::numeric_limits<double>::infinity();
-  bool lo_open = false;
-  std::string phrase;
-  bool contains(double v) const { return (lo_open ? v > lo : v >= lo) && v <= hi; }
-};
-Range positive();
-Range non_negative();
-Range within_deg(double limit_deg);
-
-/// Where each value that was set from outside the file (an override) came from.
-using OverrideOrigins = std::map<const toml::node*, std::string>;
-
-SourceLocation location_of(const toml::source_region& r, const std::string& file);
-
-/// Parses TOML text read from `label`: checks that it is text (check_text) and turns a syntax
-/// error into an InputError at its line and column. toml++ 3.3.0 (Debian 12's) has undefined
-/// behaviour for some non-ASCII characters (marzer/tomlplusplus#190): the text it parses holds
-/// a private-use stand-in for each, which the tree's string values and the messages turn back
-/// (toml_fields.cpp). Throws InputError.
-toml::table parse_toml(std::string_view text, const std::string& label);
-
-/// `s` with the stand-ins of parse_toml() turned back into the characters they stand for; for
-/// keys and messages, which hold what toml++ read.
-std::string unmasked(std::string_view s);
 
 /// Reads one TOML table. `context` names it in messages ("surface 'wing'").
 class Fields {
  public:
-  Fields(const toml::table& table, std::string file, std::string context,
-         const OverrideOrigins* origins = nullptr);
+  Fields(const toml::table& table, std::string file, std::string context);
 
   SourceLocation where() const;
   SourceLocation where(const toml::node& n) const;
@@ -110,18 +79,10 @@ class Fields {
   const toml::table& table_;
   std::string file_;
   std::string context_;
-  const OverrideOrigins* origins_;
   std::set<std::string, std::less<>> used_;   // keys read
   std::set<std::string, std::less<>> known_;  // keys asked for, present or not
 };
 
 /// What a node holds, for messages: "the string \"x\"", "the integer 3", "an array of 2".
 std::string describe(const toml::node& n);
-/// The unit suffixes of a dimension, e.g. "ft, m, in".
-std::string unit_list(Dimension d);
-/// SI factor of a unit suffix for a dimension, if known.
-std::optional<double> unit_factor(Dimension d, std::string_view unit);
-/// Levenshtein distance, for "did you mean".
-std::size_t edit_distance(std::string_view a, std::string_view b);
-
 }  // namespace airplane::io

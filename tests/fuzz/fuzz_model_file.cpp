@@ -1,11 +1,12 @@
-// Fuzz target: the model-file reader. Any bytes are read as a model file
-// (ModelSource::parse), validated (spec(), also with the --dihedral-deg overrides) and
-// compiled. Bad input must end in InputError: any other exception, a crash, a sanitizer report
-// or a hang is a finding.
+// Fuzz target: the model-file reader. Any bytes are read as a model file (parse_model),
+// validated and compiled, also with the --dihedral-deg overrides resolved and applied. Bad input
+// must end in InputError: any other exception, a crash, a sanitizer report or a hang is a finding.
 //
 // Hermetic: airfoil tables resolve against the bundled models folder, and an input whose
 // table path is absolute or climbs out with ".." is skipped, so that no input reads a file
 // outside the repository.
+
+#include <toml++/toml.h>
 
 #include <cstddef>
 #include <cstdint>
@@ -13,13 +14,13 @@
 #include <string>
 #include <string_view>
 
-#include <toml++/toml.h>
-
 #include "airplane/airframe.hpp"
 #include "airplane/error.hpp"
 #include "airplane/io/model_file.hpp"
+#include "airplane/io/overrides.hpp"
 #include "airplane/models.hpp"
-#include "io/toml_fields.hpp"  // the reader's own TOML parsing (internal)
+#include "airplane/spec_edit.hpp"
+#include "io/toml_parse.hpp"  // the reader's own TOML parsing (internal)
 
 namespace {
 
@@ -54,9 +55,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (!tables_stay_inside(text)) return -1;  // not kept in the corpus
   static const std::filesystem::path base = bundled_models_dir();
   try {
-    const ModelSource source = ModelSource::parse(text, "fuzz.toml", base);
-    compile(source.spec());
-    if (!source.wing_surfaces().empty()) compile(source.spec(dihedral_overrides(source, 5.0)));
+    const AirframeSpec spec = parse_model(text, "fuzz.toml", base);
+    compile(spec);
+    if (!wing_surfaces(spec).empty())
+      compile(edited(spec, resolve_overrides(spec, dihedral_overrides(spec, 5.0))));
   } catch (const InputError&) {
     // The expected end of bad input.
   }

@@ -35,19 +35,18 @@ template <class A, class B>
 
 /// A model written inline; airfoil files resolve against the bundled models folder, so
 /// `file = "airfoils/cambered-note.csv"` names the bundled table.
-inline ModelSource inline_model(std::string_view toml) {
-  return ModelSource::parse(toml, "inline.toml", bundled_models_dir());
+inline AirframeSpec inline_model(std::string_view toml) {
+  return parse_model(toml, "inline.toml", bundled_models_dir());
 }
 
-inline Airframe inline_airframe(std::string_view toml) { return compile(inline_model(toml).spec()); }
+inline Airframe inline_airframe(std::string_view toml) { return compile(inline_model(toml)); }
 
-inline ModelSource bundled(std::string_view name = "cessna150") {
-  return ModelSource::read(resolve_model(name));
+inline AirframeSpec bundled(std::string_view name = "cessna150") {
+  return read_model(resolve_model(name));
 }
 
 inline Airframe bundled_airframe(std::string_view name = "cessna150", double dihedral_deg = 0.0) {
-  const ModelSource s = bundled(name);
-  return compile(s.spec(dihedral_overrides(s, dihedral_deg)));
+  return compile(with_dihedral(bundled(name), dihedral_deg * units::deg, {"test"}));
 }
 
 /// A torque-free rigid body of four masses: products of inertia and three distinct principal

@@ -99,7 +99,7 @@ TEST(PanelLoad, SectionMomentActsAboutTheSpanAxis) {
     std::ofstream f(dir + "/cm.csv");
     f << "alpha_deg,cl,cd,cm\n-180,0,0,-0.1\n180,0,0,-0.1\n";
   }
-  const Airframe af = compile(ModelSource::parse(R"(
+  const Airframe af = compile(parse_model(R"(
 [[airfoil]]
 name = "m"
 file = "cm.csv"
@@ -120,7 +120,8 @@ name = "p"
 position_m = [0, 0, 0]
 area_m2 = 3
 chord_m = 1.5
-)", "cm.toml", dir).spec());
+)",
+                                          "cm.toml", dir));
   const PanelLoad l = panel_load(af, af.panels[0], Vec3(20, 0, 0), Vec3::Zero(), 1.0);
   EXPECT_TRUE(near_all(l.M_b, Vec3(0, 0.5 * 400 * 3 * 1.5 * -0.1, 0), 1e-14, 1e-12));
 }
@@ -273,7 +274,8 @@ Airframe wing_of(int strips, Tables tables) {
   }
   const std::string wing_airfoil = tables == Tables::shared_with_cm ? "with-cm" : "cambered";
   const std::string tail_airfoil = tables == Tables::shared ? "cambered" : "with-cm";
-  return compile(ModelSource::parse(fmt::format(R"(
+  return compile(parse_model(
+      fmt::format(R"(
 [[airfoil]]
 name = "cambered"
 file = "{}/airfoils/cambered-note.csv"
@@ -310,10 +312,8 @@ position_m = [-4, 0, -0.5]
 area_m2 = 2
 chord_m = 0.8
 )",
-                                                bundled_models_dir().string(), table_file,
-                                                wing_airfoil, strips, tail_airfoil),
-                                    "wing.toml", dir)
-                     .spec());
+                  bundled_models_dir().string(), table_file, wing_airfoil, strips, tail_airfoil),
+      "wing.toml", dir));
 }
 
 }  // namespace

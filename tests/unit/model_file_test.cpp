@@ -23,13 +23,18 @@ mass_slug = 3
 position_in = [0, -2.4, -6]
 )";
 
+// The model with the overrides resolved and applied, as the command line does it.
+AirframeSpec with_overrides(const AirframeSpec& s, const std::vector<Override>& o) {
+  return edited(s, resolve_overrides(s, o));
+}
+
 std::string error_of(const std::string& toml, const std::vector<Override>& o = {}) {
-  return input_error_of([&] { compile(inline_model(toml).spec(o)); });
+  return input_error_of([&] { compile(with_overrides(inline_model(toml), o)); });
 }
 }  // namespace
 
 TEST(ModelFile, ConvertsEveryUnitToSI) {
-  const AirframeSpec s = inline_model(three_masses).spec();
+  const AirframeSpec s = inline_model(three_masses);
   ASSERT_EQ(s.masses.size(), 3u);
   EXPECT_TRUE(near(s.masses[0].mass, s.masses[1].mass, 1e-15));
   EXPECT_TRUE(near_all(s.masses[1].position, Vec3(-1, 0.2, 0.5) * units::ft, 1e-15));
@@ -98,7 +103,6 @@ TEST(ModelFile, ReadsCharactersTheTomlParserCannotClassify) {
   const auto description = [](const std::string& value) {
     return inline_model(std::string(three_masses) + "# \u00A1 \uFB50\n[model] # \u2013\n" +
                         "description = " + value + " # \u00A1\n")
-        .spec()
         .description;
   };
   EXPECT_EQ(description("\"\"\"\\\n   \uFB50 \u2013\"\"\""), "\uFB50 \u2013");
@@ -124,7 +128,7 @@ position_ft = [0, 0, 0]
 area_ft2 = 2
 chord_ft = 1
 axes = { chord = [2, 0, 0], normal = [0, 0, -3] }
-)").spec();
+)");
   ASSERT_EQ(s.panels.size(), 1u);
   EXPECT_TRUE(near_all(s.panels[0].chord_axis, Vec3(1, 0, 0), 0.0, 0.0));
   EXPECT_TRUE(near_all(s.panels[0].normal_axis, Vec3(0, 0, -1), 0.0, 0.0));
@@ -140,15 +144,18 @@ span_ft = 10
 area_ft2 = 20
 dihedral_rad = 0.1
 )";
-  const ModelSource src = inline_model(model);
+  const AirframeSpec src = inline_model(model);
   // A value in another unit replaces the file's one.
-  const AirframeSpec s = src.spec(dihedral_overrides(src, 5.0));
+  const AirframeSpec s = with_overrides(src, dihedral_overrides(src, 5.0));
   EXPECT_TRUE(near(s.surfaces[0].dihedral, 5.0 * units::deg, 1e-15));
-  // Array elements can be set by index.
-  const AirframeSpec t = src.spec({{"mass.a.position_ft[2]", 2.0, "--set"}});
+  // Array elements can be set by index, in any unit of the quantity.
+  const AirframeSpec t = with_overrides(src, {{"mass.a.position_ft[2]", 2.0, "--set"}});
   EXPECT_TRUE(near(t.masses[0].position.z(), 2.0 * units::ft, 1e-15));
+  EXPECT_EQ(t.masses[0].position.x(), src.masses[0].position.x());
+  const AirframeSpec m = with_overrides(src, {{"mass.c.position_m[1]", 0.5, "--set"}});
+  EXPECT_EQ(m.masses[2].position.y(), 0.5);
   // The source itself is unchanged.
-  EXPECT_TRUE(near(src.spec().surfaces[0].dihedral, 0.1, 1e-15));
+  EXPECT_TRUE(near(src.surfaces[0].dihedral, 0.1, 1e-15));
   // Out-of-range values are caught as in the file, and say where they came from.
   EXPECT_THAT(error_of(model, dihedral_overrides(src, 120.0)),
               HasSubstr("--dihedral-deg surface.w.dihedral_deg=120: surface 'w': dihedral_deg: "
@@ -158,6 +165,109 @@ dihedral_rad = 0.1
   EXPECT_THAT(error_of(model, {{"mass.a", 1.0, "--set"}}), HasSubstr("too few parts"));
   EXPECT_THAT(error_of(model, {{"mass.a.position_ft[7]", 1.0, "--set"}}),
               HasSubstr("index 7 is past the end of 'position_ft' (3 entries)"));
+}
+
+// Each kind of number of a file, set by its key, lands in its field of the spec in SI; the
+// edit keeps its origin for later messages.
+TEST(ModelFile, AnOverrideIsATypedEditOfTheSpec) {
+  const AirframeSpec src = bundled();
+  const SpecEdit e = resolve_override(src, {"surface.fin.area_m2", 1.5, "--set"});
+  EXPECT_EQ(e.section, SpecSection::surface);
+  EXPECT_EQ(src.surfaces[e.item].name, "fin");
+  EXPECT_EQ(e.field, SpecField::area);
+  EXPECT_EQ(e.component, -1);
+  EXPECT_EQ(e.value, 1.5);
+  EXPECT_EQ(e.origin.str(), "--set surface.fin.area_m2=1.5");
+  const AirframeSpec s = with_overrides(src, {{"surface.wing.span_in", 400.0, "--set"},
+                                              {"surface.htail.strips", 3.0, "--set"},
+                                              {"surface.htail.incidence_deg", -2.0, "--set"},
+                                              {"mass.engine.mass_kg", 90.0, "--set"}});
+  const auto surface = [&](const AirframeSpec& a, const std::string& name) {
+    for (const SurfaceSpec& x : a.surfaces)
+      if (x.name == name) return x;
+    throw std::logic_error("no surface " + name);
+  };
+  EXPECT_TRUE(near(surface(s, "wing").span, 400.0 * units::inch, 1e-15));
+  EXPECT_EQ(surface(s, "htail").strips, 3);
+  EXPECT_TRUE(near(surface(s, "htail").incidence, -2.0 * units::deg, 1e-15));
+  EXPECT_EQ(surface(s, "fin").area, surface(src, "fin").area);
+  bool engine = false;
+  for (const PointMassSpec& x : s.masses)
+    if (x.name == "engine") engine = x.mass == 90.0;
+  EXPECT_TRUE(engine);
+  // A later edit of the same number wins.
+  EXPECT_EQ(surface(with_overrides(src, {{"surface.fin.area_ft2", 15.0, "--set"},
+                                         {"surface.fin.area_ft2", 18.0, "--set"}}),
+                    "fin")
+                .area,
+            18.0 * units::ft2);
+  // Numbers that must be whole, and fields that are not numbers.
+  EXPECT_THAT(input_error_of([&] {
+                resolve_override(src, {"surface.wing.strips", 2.5, "--set"});
+              }),
+              HasSubstr("--set: 'surface.wing.strips': expected a whole number, found 2.5"));
+  EXPECT_THAT(
+      input_error_of([&] {
+        resolve_override(src, {"surface.wing.strips", 0.0, "--set"});
+      }),
+      HasSubstr("surface 'wing': strips: expected a whole number from 1 to 10000, found 0"));
+  // The wing's strips each carry a mass of the file's list.
+  EXPECT_THAT(
+      input_error_of([&] {
+        resolve_override(src, {"surface.wing.strips", 5.0, "--set"});
+      }),
+      HasSubstr("surface 'wing': strips: expected 4 (one strip per strip mass of the file), "
+                "found 5"));
+  EXPECT_THAT(input_error_of([&] {
+                resolve_override(src, {"surface.wing.mirror", 1.0, "--set"});
+              }),
+              HasSubstr("'surface.wing.mirror': the field is not a number"));
+  EXPECT_THAT(input_error_of([&] {
+                resolve_override(src, {"surface.wing.span", 1.0, "--set"});
+              }),
+              HasSubstr("surface 'wing': span: the key has no unit: expected a length"));
+  EXPECT_THAT(input_error_of([&] {
+                resolve_override(src, {"mass.engine.position_ft", 1.0, "--set"});
+              }),
+              HasSubstr("the field is not a number (it is an array: set one element"));
+  EXPECT_THAT(input_error_of([&] {
+                resolve_override(src, {"mass.engine.mass_lb[0]", 1.0, "--set"});
+              }),
+              HasSubstr("mass 'engine' has no array 'mass_lb'"));
+  EXPECT_THAT(input_error_of([&] {
+                resolve_override(src, {"mass.engine.mass_slug", 1e308, "--set"});
+              }),
+              HasSubstr("expected a number that stays finite in SI units, found 1e+308"));
+}
+
+// A panel's angles and its mass: an angle edit makes the axes again from both angles, as the
+// reader does; a panel given by axes has no angles to set.
+TEST(ModelFile, APanelsAnglesCanBeSetUnlessItsAxesAreGiven) {
+  const std::string model = std::string(three_masses) + R"(
+[[panel]]
+name = "p"
+position_ft = [0, 0, 0]
+area_ft2 = 2
+chord_ft = 1
+incidence_deg = 3
+[[panel]]
+name = "q"
+position_ft = [0, 0, 0]
+area_ft2 = 2
+chord_ft = 1
+axes = { chord = [1, 0, 0], normal = [0, 0, -1] }
+)";
+  const AirframeSpec src = inline_model(model);
+  const AirframeSpec s = with_overrides(
+      src, {{"panel.p.dihedral_deg", 10.0, "--set"}, {"panel.p.mass_lb", 4.0, "--set"}});
+  Vec3 chord, normal;
+  panel_axes(3.0 * units::deg, 10.0 * units::deg, chord, normal);
+  EXPECT_TRUE(near_all(s.panels[0].chord_axis, chord, 0.0, 1e-15));
+  EXPECT_TRUE(near_all(s.panels[0].normal_axis, normal, 0.0, 1e-15));
+  EXPECT_TRUE(near(s.panels[0].mass, 4.0 * units::lb, 1e-15));
+  EXPECT_THAT(error_of(model, {{"panel.q.incidence_deg", 1.0, "--set"}}),
+              HasSubstr("--set panel.q.incidence_deg=1: panel 'q': give the orientation either "
+                        "as incidence/dihedral angles or as axes, not both"));
 }
 
 TEST(ModelFile, ParsesKeyEqualsValue) {
@@ -174,11 +284,11 @@ TEST(ModelFile, ParsesKeyEqualsValue) {
 }
 
 TEST(ModelFile, AnAirfoilsMinimumDragCanBeSet) {
-  const ModelSource src = bundled();
-  const AirfoilTable& table = *src.spec().airfoils[0].table;
+  const AirframeSpec src = bundled();
+  const AirfoilTable& table = *src.airfoils[0].table;
   const double cd0 = minimum_drag(table);
   EXPECT_TRUE(near(cd0, 0.0055, 1e-3));  // tools/make_airfoil_table.py, on its 1 deg grid
-  const AirframeSpec s = src.spec({{"airfoil.cambered.cd0", 0.009, "--set"}});
+  const AirframeSpec s = with_overrides(src, {{"airfoil.cambered.cd0", 0.009, "--set"}});
   const AirfoilTable& rough = *s.airfoils[0].table;
   EXPECT_TRUE(near(minimum_drag(rough), 0.009, 1e-15));
   for (double deg : {-170.0, -20.0, -2.9, 0.0, 5.0, 14.0, 90.0}) {
@@ -188,23 +298,31 @@ TEST(ModelFile, AnAirfoilsMinimumDragCanBeSet) {
     EXPECT_TRUE(near(b.cd - a.cd, 0.009 - cd0, 1e-12)) << deg;
   }
   // The same checks as in a file: 0 ... 1.
-  EXPECT_THAT(input_error_of([&] { src.spec({{"airfoil.cambered.cd0", -0.1, "--set"}}); }),
+  EXPECT_THAT(input_error_of([&] {
+                with_overrides(src, {{"airfoil.cambered.cd0", -0.1, "--set"}});
+              }),
               HasSubstr("--set airfoil.cambered.cd0=-0.1: airfoil 'cambered': cd0: expected a "
                         "value from 0 to 1, found -0.1"));
 }
 
 TEST(ModelFile, AKeyAnOverrideAddsIsReportedAtTheOverride) {
-  const ModelSource src = bundled();
-  EXPECT_THAT(input_error_of([&] { src.spec({{"surface.fin.area_furlongs", 3.0, "--set"}}); }),
+  const AirframeSpec src = bundled();
+  EXPECT_THAT(input_error_of([&] {
+                with_overrides(src, {{"surface.fin.area_furlongs", 3.0, "--set"}});
+              }),
               ::testing::StartsWith("--set surface.fin.area_furlongs=3: surface 'fin': "
                                     "area_furlongs: unknown unit 'furlongs'"));
-  EXPECT_THAT(input_error_of([&] { src.spec({{"surface.fin.aera_ft2", 3.0, "--set"}}); }),
+  EXPECT_THAT(input_error_of([&] {
+                with_overrides(src, {{"surface.fin.aera_ft2", 3.0, "--set"}});
+              }),
               HasSubstr("unknown key 'aera_ft2' (did you mean 'area_ft2'?)"));
 }
 
 TEST(ModelFile, DihedralNeedsAWing) {
   EXPECT_THAT(input_error_of([] { dihedral_overrides(inline_model(three_masses), 3.0); }),
               HasSubstr("has no [[surface]] with role = \"wing\""));
+  EXPECT_THAT(input_error_of([] { dihedral_edits(inline_model(three_masses), 0.1, {"search"}); }),
+              HasSubstr("search: the model inline.toml has no [[surface]] with role = \"wing\""));
 }
 
 // The bundled model carries every figure the note gives.
@@ -244,9 +362,9 @@ TEST(BundledModel, MatchesTheNotesFigures) {
 
 // The planform variants differ from the bundled model in the wing planform alone.
 TEST(BundledModel, PlanformVariantsDifferOnlyInThePlanform) {
-  const AirframeSpec base = bundled("cessna150").spec();
+  const AirframeSpec base = bundled("cessna150");
   for (const char* name : {"cessna150-elliptic", "cessna150-triangular"}) {
-    const AirframeSpec v = bundled(name).spec();
+    const AirframeSpec v = bundled(name);
     ASSERT_EQ(v.masses.size(), base.masses.size());
     for (std::size_t i = 0; i < base.masses.size(); ++i) {
       EXPECT_EQ(v.masses[i].mass, base.masses[i].mass);

@@ -64,14 +64,14 @@ TEST(LateralDerivatives, TheFinsRollingMomentsFollowItsYawingMoments) {
 
 // The steady-turn criterion is the spiral eigenvalue's sign: its root is the same dihedral.
 TEST(LateralDerivatives, SteadyTurnCriterionFindsTheEigenvaluesRoot) {
-  const ModelSource s = bundled();
+  const AirframeSpec s = bundled();
   const SteadyTurnDihedral st = steady_turn_dihedral(s, test_altitude_m);
-  const NeutralDihedral eig = neutral_dihedral(s, {}, 0.0, 8.0, test_altitude_m);
+  const NeutralDihedral eig = neutral_dihedral(s, 0.0, 8.0 * units::deg, test_altitude_m);
   ASSERT_TRUE(st.with_attitude.found && st.level.found && eig.found);
-  EXPECT_TRUE(near(st.with_attitude.dihedral_deg, eig.dihedral_deg, 0.0, 0.01));
+  EXPECT_TRUE(near(st.with_attitude.dihedral, eig.dihedral, 0.0, 0.01 * units::deg));
   // Flown with the body axis level the turn needs more dihedral: the roll damping no longer
   // resists the roll rate -W sin(theta) of a nose-down turn.
-  EXPECT_GT(st.level.dihedral_deg, eig.dihedral_deg + 1.0);
+  EXPECT_GT(st.level.dihedral, eig.dihedral + 1.0 * units::deg);
 }
 
 }  // namespace airplane::test

@@ -9,11 +9,11 @@ using ::testing::HasSubstr;
 
 namespace {
 std::vector<CaseResult> note_sweep(int threads) {
-  const ModelSource s = bundled();
-  std::vector<std::vector<Override>> cases;
+  const AirframeSpec s = bundled();
+  std::vector<std::vector<SpecEdit>> cases;
   std::vector<double> values;
   for (int g = 0; g <= 8; ++g) {
-    cases.push_back(dihedral_overrides(s, g));
+    cases.push_back(dihedral_edits(s, g * units::deg, {"test"}));
     values.push_back(g);
   }
   return run_cases(s, cases, values, StudyOptions{}, threads);
@@ -50,19 +50,20 @@ TEST(Study, ParallelAndSerialSweepsAgreeExactly) {
 }
 
 TEST(Study, NeutralDihedralIsTheRootOfTheSpiralEigenvalue) {
-  const ModelSource s = bundled();
-  const NeutralDihedral n = neutral_dihedral(s, {}, 0.0, 8.0, test_altitude_m);
+  const AirframeSpec s = bundled();
+  constexpr double deg = units::deg;
+  const NeutralDihedral n = neutral_dihedral(s, 0.0, 8.0 * deg, test_altitude_m);
   ASSERT_TRUE(n.found) << n.message;
-  EXPECT_GT(n.dihedral_deg, 0.0);
-  EXPECT_LT(n.dihedral_deg, 8.0);
+  EXPECT_GT(n.dihedral, 0.0);
+  EXPECT_LT(n.dihedral, 8.0 * deg);
   // 0.01 deg of dihedral moves the eigenvalue by about 5e-5/s.
-  EXPECT_LT(std::abs(spiral_at_dihedral(s, {}, n.dihedral_deg, test_altitude_m)), 1e-6);
-  EXPECT_GT(spiral_at_dihedral(s, {}, n.dihedral_deg - 0.01, test_altitude_m), 0.0);
-  EXPECT_LT(spiral_at_dihedral(s, {}, n.dihedral_deg + 0.01, test_altitude_m), 0.0);
+  EXPECT_LT(std::abs(spiral_at_dihedral(s, n.dihedral, test_altitude_m)), 1e-6);
+  EXPECT_GT(spiral_at_dihedral(s, n.dihedral - 0.01 * deg, test_altitude_m), 0.0);
+  EXPECT_LT(spiral_at_dihedral(s, n.dihedral + 0.01 * deg, test_altitude_m), 0.0);
   // A range that does not bracket it is widened.
-  const NeutralDihedral wide = neutral_dihedral(s, {}, 10.0, 12.0, test_altitude_m);
+  const NeutralDihedral wide = neutral_dihedral(s, 10.0 * deg, 12.0 * deg, test_altitude_m);
   ASSERT_TRUE(wide.found);
-  EXPECT_TRUE(near(wide.dihedral_deg, n.dihedral_deg, 0.0, 2e-4));
+  EXPECT_TRUE(near(wide.dihedral, n.dihedral, 0.0, 2e-4 * deg));
 }
 
 TEST(Study, SpiralFitNeedsOneSignedYawRate) {
@@ -91,8 +92,9 @@ TEST(Study, RangesAreCheckedBeforeAnythingRuns) {
 }
 
 TEST(Study, CaseThatCannotTrimSaysSoAndTheSweepGoesOn) {
-  const ModelSource s = bundled();
-  const CaseResult c = analyze_case(s, {{"surface.wing.root_ft[0]", 8.0, "test"}}, StudyOptions{});
+  const AirframeSpec s = bundled();
+  const CaseResult c = analyze_case(
+      s, resolve_overrides(s, {{"surface.wing.root_ft[0]", 8.0, "test"}}), StudyOptions{});
   EXPECT_FALSE(c.ok);
   EXPECT_THAT(c.error, HasSubstr("cannot trim"));
 }
@@ -118,14 +120,14 @@ TEST(Study, ObservedOrdersOfAccuracy) {
 
 // Section IV: the rule's kappa orders the planforms; the simulation must too.
 TEST(Study, PlanformsOrderAsTheirKappa) {
-  std::vector<std::string> files;
+  std::vector<AirframeSpec> models;
   for (const char* m : {"cessna150", "cessna150-elliptic", "cessna150-triangular"})
-    files.push_back(resolve_model(m).string());
-  const std::vector<PlanformResult> p = planform_study(files, test_altitude_m);
+    models.push_back(bundled(m));
+  const std::vector<PlanformResult> p = planform_study(models, test_altitude_m);
   ASSERT_EQ(p.size(), 3u);
   for (const PlanformResult& r : p) ASSERT_TRUE(r.neutral.found) << r.model;
-  EXPECT_GT(p[0].neutral.dihedral_deg, p[1].neutral.dihedral_deg);
-  EXPECT_GT(p[1].neutral.dihedral_deg, p[2].neutral.dihedral_deg);
+  EXPECT_GT(p[0].neutral.dihedral, p[1].neutral.dihedral);
+  EXPECT_GT(p[1].neutral.dihedral, p[2].neutral.dihedral);
   EXPECT_TRUE(near(p[1].kappa_exact, 3.0 * std::acos(-1.0) / 16.0, 1e-12));
   EXPECT_EQ(p[2].planform, Planform::triangular);
 }
@@ -163,21 +165,23 @@ TEST(Shard, ParsesKOfN) {
 // A parameter sweep may also ask for each case's own neutral dihedral; at the file's own
 // values it is the model's.
 TEST(Study, ACaseCanCarryItsOwnNeutralDihedral) {
-  const ModelSource s = bundled();
+  const AirframeSpec s = bundled();
   StudyOptions o;
   o.fly = false;
   o.neutral_dihedral = true;
-  const CaseResult same = analyze_case(s, {{"surface.fin.area_ft2", 20.0, "test"}}, o);
+  const CaseResult same =
+      analyze_case(s, resolve_overrides(s, {{"surface.fin.area_ft2", 20.0, "test"}}), o);
   ASSERT_TRUE(same.ok) << same.error;
   ASSERT_TRUE(same.neutral.found) << same.neutral.message;
-  const NeutralDihedral model = neutral_dihedral(s, {}, 0.0, 8.0, o.altitude);
-  EXPECT_TRUE(near(same.neutral.dihedral_deg, model.dihedral_deg, 1e-9));
+  const NeutralDihedral model = neutral_dihedral(s, 0.0, 8.0 * units::deg, o.altitude);
+  EXPECT_TRUE(near(same.neutral.dihedral, model.dihedral, 1e-9));
   // The rule of thumb has no fin area in it (the fin's N_r / N_beta is its arm): a 50 %
   // larger fin moves the simulated neutral dihedral by well under a degree.
-  const CaseResult big = analyze_case(s, {{"surface.fin.area_ft2", 30.0, "test"}}, o);
+  const CaseResult big =
+      analyze_case(s, resolve_overrides(s, {{"surface.fin.area_ft2", 30.0, "test"}}), o);
   ASSERT_TRUE(big.neutral.found);
-  EXPECT_NE(big.neutral.dihedral_deg, model.dihedral_deg);
-  EXPECT_LT(std::abs(big.neutral.dihedral_deg - model.dihedral_deg), 1.0);
+  EXPECT_NE(big.neutral.dihedral, model.dihedral);
+  EXPECT_LT(std::abs(big.neutral.dihedral - model.dihedral), 1.0 * units::deg);
 }
 
 }  // namespace airplane::test

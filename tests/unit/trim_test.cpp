@@ -19,8 +19,8 @@ std::string trim_failure(const Airframe& af) {
 
 // The bundled model with its wing moved to another station (CG moves relative to the wing).
 Airframe with_wing_at(double x_ft) {
-  const ModelSource s = bundled();
-  return compile(s.spec({{"surface.wing.root_ft[0]", x_ft, "test"}}));
+  const AirframeSpec s = bundled();
+  return compile(edited(s, resolve_overrides(s, {{"surface.wing.root_ft[0]", x_ft, "test"}})));
 }
 }  // namespace
 

@@ -1,0 +1,74 @@
+#pragma once
+/// @file spec_edit.hpp
+/// Typed edits of an AirframeSpec: one number of one item replaced by an SI value. Studies
+/// make their configurations by applying edits to a copy of a spec, never by re-reading a
+/// model file. Edits are made by io/overrides.hpp from `--set KEY=VALUE` (resolved once,
+/// against the spec, with the model file's checks) or by the studies themselves
+/// (dihedral_edits).
+
+#include <cstddef>
+#include <vector>
+
+#include "airplane/airframe.hpp"
+#include "airplane/error.hpp"
+
+namespace airplane {
+
+/// The list of items of a spec an edit addresses.
+enum class SpecSection { airfoil, mass, surface, panel };
+
+/// The number an edit replaces. Which fields each section has:
+///   airfoil: cd0 (the table's minimum drag, dimensionless);
+///   mass:    mass (kg), position (m, component 0 ... 2);
+///   surface: root (m, component 0 ... 2), span (m), area (m^2), strips (a whole number),
+///            incidence (rad), dihedral (rad), strip_mass (kg, component 0 ... strips - 1);
+///   panel:   position (m, component 0 ... 2), area (m^2), chord (m), mass (kg),
+///            incidence (rad), dihedral (rad) (the axes are made again from both angles).
+enum class SpecField {
+  cd0,
+  mass,
+  position,
+  root,
+  span,
+  area,
+  strips,
+  incidence,
+  dihedral,
+  strip_mass,
+  chord
+};
+
+const char* to_string(SpecSection section);
+const char* to_string(SpecField field);
+
+/// One number of one item of a spec, set to `value` (SI). Made for one spec: `item` is the
+/// index of the item in its section of that spec.
+struct SpecEdit {
+  SpecSection section = SpecSection::surface;
+  std::size_t item = 0;
+  SpecField field = SpecField::dihedral;
+  int component = -1;     ///< element of a vector or list field; -1 for a scalar field
+  double value = 0.0;     ///< SI
+  SourceLocation origin;  ///< where it came from, for messages ("--set surface.fin.area_ft2=18")
+};
+
+/// Applies one edit to `spec`. The value is taken as it is (io/overrides.hpp checks values as
+/// the model file's reader does); throws InputError, at the edit's origin, only when the edit
+/// does not address a number of the spec (no such item, field or component).
+void apply(AirframeSpec& spec, const SpecEdit& edit);
+
+/// A copy of `spec` with the edits applied in order (a later edit of the same number wins).
+AirframeSpec edited(AirframeSpec spec, const std::vector<SpecEdit>& edits);
+
+/// Indices of the surfaces with role wing, in the spec's order.
+std::vector<std::size_t> wing_surfaces(const AirframeSpec& spec);
+
+/// Edits that set the dihedral (rad) of every role-wing surface of the spec. Throws
+/// InputError at `origin` when the spec has no wing surface or |dihedral| > 90 deg.
+std::vector<SpecEdit> dihedral_edits(const AirframeSpec& spec, double dihedral,
+                                     const SourceLocation& origin);
+
+/// `spec` with the dihedral (rad) of every role-wing surface set (dihedral_edits applied).
+AirframeSpec with_dihedral(AirframeSpec spec, double dihedral, const SourceLocation& origin);
+
+}  // namespace airplane

@@ -1,0 +1,211 @@
+#include "airplane/spec_edit.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <string>
+
+#include "airplane/units.hpp"
+
+namespace airplane {
+
+const char* to_string(SpecSection s) {
+  switch (s) {
+    case SpecSection::airfoil:
+      return "airfoil";
+    case SpecSection::mass:
+      return "mass";
+    case SpecSection::surface:
+      return "surface";
+    case SpecSection::panel:
+      return "panel";
+  }
+  return "?";
+}
+
+const char* to_string(SpecField f) {
+  switch (f) {
+    case SpecField::cd0:
+      return "cd0";
+    case SpecField::mass:
+      return "mass";
+    case SpecField::position:
+      return "position";
+    case SpecField::root:
+      return "root";
+    case SpecField::span:
+      return "span";
+    case SpecField::area:
+      return "area";
+    case SpecField::strips:
+      return "strips";
+    case SpecField::incidence:
+      return "incidence";
+    case SpecField::dihedral:
+      return "dihedral";
+    case SpecField::strip_mass:
+      return "strip_mass";
+    case SpecField::chord:
+      return "chord";
+  }
+  return "?";
+}
+
+namespace {
+
+[[noreturn]] void not_a_number(const SpecEdit& e, const std::string& why) {
+  throw InputError(e.origin, fmt::format("{} #{} {}: {}", to_string(e.section), e.item + 1,
+                                         to_string(e.field), why));
+}
+
+template <class T>
+T& item_of(std::vector<T>& items, const SpecEdit& e) {
+  if (e.item >= items.size())
+    not_a_number(e, fmt::format("the model has {} {} items", items.size(), to_string(e.section)));
+  return items[e.item];
+}
+
+// A scalar field: the edit must not name a component.
+double& scalar(double& field, const SpecEdit& e) {
+  if (e.component != -1) not_a_number(e, "not a vector or list");
+  return field;
+}
+
+double& element(Vec3& v, const SpecEdit& e) {
+  if (e.component < 0 || e.component > 2) not_a_number(e, "expected a component 0, 1 or 2");
+  return v(e.component);
+}
+
+void apply_airfoil(AirfoilSpec& a, const SpecEdit& e) {
+  if (e.field != SpecField::cd0) not_a_number(e, "not a field of an airfoil");
+  if (e.component != -1) not_a_number(e, "not a vector or list");
+  // The drag with its minimum moved to cd0, the same shift at every angle (airfoil.hpp): a
+  // shift of the table at hand is the shift of the file's table, to rounding.
+  a.table = std::make_shared<const AirfoilTable>(with_minimum_drag(*a.table, e.value));
+}
+
+void apply_mass(PointMassSpec& m, const SpecEdit& e) {
+  switch (e.field) {
+    case SpecField::mass:
+      scalar(m.mass, e) = e.value;
+      return;
+    case SpecField::position:
+      element(m.position, e) = e.value;
+      return;
+    default:
+      not_a_number(e, "not a field of a mass");
+  }
+}
+
+void apply_surface(SurfaceSpec& s, const SpecEdit& e) {
+  switch (e.field) {
+    case SpecField::root:
+      element(s.root, e) = e.value;
+      return;
+    case SpecField::span:
+      scalar(s.span, e) = e.value;
+      return;
+    case SpecField::area:
+      scalar(s.area, e) = e.value;
+      return;
+    case SpecField::incidence:
+      scalar(s.incidence, e) = e.value;
+      return;
+    case SpecField::dihedral:
+      scalar(s.dihedral, e) = e.value;
+      return;
+    case SpecField::strips:
+      if (e.component != -1) not_a_number(e, "not a vector or list");
+      if (!(e.value >= 1.0 && e.value <= 10000.0 && e.value == std::floor(e.value)))
+        not_a_number(e, fmt::format("expected a whole number from 1 to 10000, found {}", e.value));
+      s.strips = static_cast<int>(e.value);
+      return;
+    case SpecField::strip_mass:
+      if (e.component < 0 || static_cast<std::size_t>(e.component) >= s.strip_mass.size())
+        not_a_number(e, fmt::format("expected a strip from 0 to {}", s.strip_mass.size()));
+      s.strip_mass[static_cast<std::size_t>(e.component)] = e.value;
+      return;
+    default:
+      not_a_number(e, "not a field of a surface");
+  }
+}
+
+void apply_panel(PanelSpec& p, const SpecEdit& e) {
+  switch (e.field) {
+    case SpecField::position:
+      element(p.position, e) = e.value;
+      return;
+    case SpecField::area:
+      scalar(p.area, e) = e.value;
+      return;
+    case SpecField::chord:
+      scalar(p.chord, e) = e.value;
+      return;
+    case SpecField::mass:
+      scalar(p.mass, e) = e.value;
+      return;
+    case SpecField::incidence:
+    case SpecField::dihedral:
+      if (p.explicit_axes) not_a_number(e, "the panel's axes are given as vectors, not as angles");
+      scalar(e.field == SpecField::incidence ? p.incidence : p.dihedral, e) = e.value;
+      panel_axes(p.incidence, p.dihedral, p.chord_axis, p.normal_axis);
+      return;
+    default:
+      not_a_number(e, "not a field of a panel");
+  }
+}
+
+}  // namespace
+
+void apply(AirframeSpec& spec, const SpecEdit& e) {
+  switch (e.section) {
+    case SpecSection::airfoil:
+      apply_airfoil(item_of(spec.airfoils, e), e);
+      return;
+    case SpecSection::mass:
+      apply_mass(item_of(spec.masses, e), e);
+      return;
+    case SpecSection::surface:
+      apply_surface(item_of(spec.surfaces, e), e);
+      return;
+    case SpecSection::panel:
+      apply_panel(item_of(spec.panels, e), e);
+      return;
+  }
+}
+
+AirframeSpec edited(AirframeSpec spec, const std::vector<SpecEdit>& edits) {
+  for (const SpecEdit& e : edits) apply(spec, e);
+  return spec;
+}
+
+std::vector<std::size_t> wing_surfaces(const AirframeSpec& spec) {
+  std::vector<std::size_t> out;
+  for (std::size_t i = 0; i < spec.surfaces.size(); ++i)
+    if (spec.surfaces[i].role == SurfaceRole::wing) out.push_back(i);
+  return out;
+}
+
+std::vector<SpecEdit> dihedral_edits(const AirframeSpec& spec, double dihedral,
+                                     const SourceLocation& origin) {
+  const std::vector<std::size_t> wings = wing_surfaces(spec);
+  if (wings.empty())
+    throw InputError(origin, fmt::format("the model {} has no [[surface]] with role = \"wing\" "
+                                         "whose dihedral could be set",
+                                         spec.where.file.empty() ? spec.name : spec.where.file));
+  // The model file's check of a dihedral (io/overrides.hpp): within +-90 deg.
+  if (!(std::abs(dihedral) <= 90.0 * units::deg))
+    throw InputError(origin, fmt::format("expected a dihedral within +-90 deg, found {} deg",
+                                         dihedral / units::deg));
+  std::vector<SpecEdit> out;
+  for (std::size_t w : wings)
+    out.push_back({SpecSection::surface, w, SpecField::dihedral, -1, dihedral, origin});
+  return out;
+}
+
+AirframeSpec with_dihedral(AirframeSpec spec, double dihedral, const SourceLocation& origin) {
+  for (const SpecEdit& e : dihedral_edits(spec, dihedral, origin)) apply(spec, e);
+  return spec;
+}
+
+}  // namespace airplane

@@ -1,0 +1,107 @@
+#include "airplane/study/neutral_dihedral.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+
+#include "airplane/error.hpp"
+#include "airplane/linearize.hpp"
+#include "airplane/math.hpp"
+#include "airplane/modes.hpp"
+#include "airplane/rule.hpp"
+#include "airplane/spec_edit.hpp"
+#include "airplane/trim.hpp"
+#include "airplane/units.hpp"
+
+namespace airplane {
+namespace {
+
+constexpr double deg = units::deg;
+
+// The configuration of one trial of a search: the spec's wings at `dihedral` (rad), compiled.
+Airframe at_dihedral(const AirframeSpec& spec, double dihedral, const char* search) {
+  return compile(with_dihedral(spec, dihedral, {search}));
+}
+
+// The root in dihedral (deg) of g, bracketed from [lo_deg, hi_deg] outwards as described
+// for neutral_dihedral. (The search runs in degrees so that its trial dihedrals, g * deg,
+// are those of the note's integer-degree grid.)
+NeutralDihedral dihedral_root(const std::function<double(double)>& g, double lo_deg,
+                              double hi_deg) {
+  NeutralDihedral n;
+  if (lo_deg > hi_deg) std::swap(lo_deg, hi_deg);
+  const auto f = [&](double x) {
+    ++n.evaluations;
+    return g(x);
+  };
+  // Bracket: the given range first, then wider in both directions.
+  const double step = std::max(hi_deg - lo_deg, 1.0);
+  double a = lo_deg, b = hi_deg, fa = f(a), fb = f(b);
+  const auto brackets = [](double x, double y) {
+    return std::isfinite(x) && std::isfinite(y) && (x > 0) != (y > 0);
+  };
+  while (!brackets(fa, fb)) {
+    const bool can_lower = a - step >= -60.0, can_raise = b + step <= 60.0;
+    if (!can_lower && !can_raise) {
+      n.message = fmt::format(
+          "the spiral eigenvalue does not change sign between {:.4g} and "
+          "{:.4g} deg of dihedral",
+          a, b);
+      n.bracket_lo = a * deg;
+      n.bracket_hi = b * deg;
+      return n;
+    }
+    // Widen towards the side where the eigenvalue is nearer zero.
+    const bool lower = can_lower && (!can_raise || (std::isfinite(fa) && std::isfinite(fb)
+                                                        ? std::abs(fa) < std::abs(fb)
+                                                        : !std::isfinite(fa)));
+    if (lower) {
+      b = a;
+      fb = fa;
+      a -= step;
+      fa = f(a);
+    } else {
+      a = b;
+      fa = fb;
+      b += step;
+      fb = f(b);
+    }
+  }
+  n.bracket_lo = a * deg;
+  n.bracket_hi = b * deg;
+  n.dihedral = find_root(f, a, b, fa, fb, 1e-4) * deg;
+  n.found = true;
+  return n;
+}
+
+}  // namespace
+
+double spiral_at_dihedral(const AirframeSpec& spec, double dihedral, double altitude) {
+  const Airframe af = at_dihedral(spec, dihedral, "neutral dihedral search");
+  try {
+    const TrimResult t = trim(af, altitude);
+    return spiral_eigenvalue(find_modes(af, linearize(af, t.state)));
+  } catch (const RuntimeFailure&) {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+}
+
+NeutralDihedral neutral_dihedral(const AirframeSpec& spec, double lo, double hi, double altitude) {
+  return dihedral_root([&](double g) { return spiral_at_dihedral(spec, g * deg, altitude); },
+                       lo / deg, hi / deg);
+}
+
+SteadyTurnDihedral steady_turn_dihedral(const AirframeSpec& spec, double altitude) {
+  const auto criterion = [&](double g, bool attitude) {
+    const Airframe af = at_dihedral(spec, g * deg, "steady-turn analysis");
+    const TrimResult t = trim(af, altitude);
+    // The sign is flipped so that, like the eigenvalue, it is positive when unstable.
+    return -spiral_criterion(lateral_derivatives(af, t), attitude ? t.theta : 0.0);
+  };
+  return {dihedral_root([&](double g) { return criterion(g, true); }, 0.0, 8.0),
+          dihedral_root([&](double g) { return criterion(g, false); }, 0.0, 8.0)};
+}
+
+}  // namespace airplane
