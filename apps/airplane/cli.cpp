@@ -116,6 +116,11 @@ void add_altitude_option(CLI::App* cmd, double& altitude_ft) {
       ->check(number_in(-16404.0, 262467.0, "ft"));
 }
 
+void add_threads_option(CLI::App* cmd, int& threads) {
+  cmd->add_option("--threads", threads, "worker threads, 0 for all cores (default: all cores)")
+      ->check(whole_number_in(0, 1024));
+}
+
 void add_set_option(CLI::App* cmd, std::vector<std::string>& set) {
   cmd->add_option("--set", set,
                   "KEY=VALUE: replace a number of the model file before it is read, with the "

@@ -43,6 +43,9 @@ std::string altitude_help();
 /// Adds --altitude-ft to a subcommand.
 void add_altitude_option(CLI::App* cmd, double& altitude_ft);
 
+/// Adds --threads N (0 ... 1024; 0, the default, uses all cores) to a subcommand.
+void add_threads_option(CLI::App* cmd, int& threads);
+
 /// Adds --set KEY=VALUE (repeatable) to a subcommand.
 void add_set_option(CLI::App* cmd, std::vector<std::string>& set);
 /// The --set values as overrides (origin "--set"). Throws InputError for a malformed one.

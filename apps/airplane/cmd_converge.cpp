@@ -57,8 +57,7 @@ void add_converge(CLI::App& app, Registry& r) {
   add_altitude_option(cmd, o->altitude_ft);
   cmd->add_option("--duration", o->duration, "flight time, s (default 100)")
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--threads", o->threads, "worker threads (default: all cores)")
-      ->check(CLI::Range(1, 1024));
+  add_threads_option(cmd, o->threads);
   r.add(cmd, [o] { return run(*o); });
 }
 

@@ -69,8 +69,7 @@ void add_planforms(CLI::App& app, Registry& r) {
                   "cessna150 cessna150-elliptic cessna150-triangular)");
   add_set_option(cmd, o->set);
   add_altitude_option(cmd, o->altitude_ft);
-  cmd->add_option("--threads", o->threads, "worker threads (default: all cores)")
-      ->check(CLI::Range(1, 1024));
+  add_threads_option(cmd, o->threads);
   cmd->add_flag("--json", o->json, "print one JSON object on stdout");
   r.add(cmd, [o] { return run(*o); });
 }

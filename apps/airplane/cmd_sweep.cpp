@@ -216,8 +216,7 @@ void add_sweep(CLI::App& app, Registry& r) {
       ->excludes(dihedral);
   add_set_option(cmd, o->set);
   add_altitude_option(cmd, o->altitude_ft);
-  cmd->add_option("--threads", o->threads, "worker threads (default: all cores)")
-      ->check(CLI::Range(1, 1024));
+  add_threads_option(cmd, o->threads);
   cmd->add_option("--shard", o->shard,
                   "K/N: run only the K-th of N equal, disjoint slices of the cases (K = 1 ... N); "
                   "the N outputs concatenate into the whole sweep (default 1/1)");

@@ -202,6 +202,22 @@ def test_modes_names_the_five_modes():
     assert eight["modes"][-1]["name"] == "spiral" and eight["modes"][-1]["real_per_s"] < 0
 
 
+# --threads says "default: all cores": 0 is that default, so it is accepted by every subcommand
+# that has the option, and gives the same results as any other count.
+@pytest.mark.parametrize("sub,args", [("sweep", ["--dihedral-deg", "0:2:1"]),
+                                      ("planforms", []), ("converge", []), ("paper", ["--out"])])
+def test_threads_zero_means_all_cores(sub, args, tmp_path):
+    if args == ["--out"]:
+        args = ["--out", tmp_path / "paper"]
+    assert "--threads" in run(sub, "--help").stdout
+    p = run(sub, *args, "--threads", 0, check=False)
+    assert p.returncode == 0, p.stderr
+    if sub == "sweep":
+        assert run(sub, *args, "--threads", 1).stdout == p.stdout
+    bad = run(sub, *args, "--threads", -1, check=False)
+    assert bad.returncode == 2 and "--threads" in bad.stderr
+
+
 def test_sweep_finds_the_neutral_dihedral():
     s = run_json("sweep", "--dihedral-deg", "0:8:2", "--threads", 2)
     assert [c["dihedral_deg"] for c in s["cases"]] == [0, 2, 4, 6, 8]
