@@ -9,7 +9,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "airplane/airframe.hpp"
+#include "airplane/spec.hpp"
 #include "airplane/error.hpp"
 
 namespace airplane {

@@ -15,7 +15,7 @@
 #include <string_view>
 #include <vector>
 
-#include "airplane/airframe.hpp"
+#include "airplane/spec.hpp"
 #include "airplane/spec_edit.hpp"
 
 namespace airplane {
