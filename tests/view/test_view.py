@@ -292,6 +292,7 @@ def test_browser_flight_moves_the_airplane(note_run, browser_dir):
         shot = browser_dir / f"flight-t{t}.png"
         dom = browse(page, f"tab=flight&t={t}", browser_dir, shot)
         assert 'data-ready="1"' in dom, "the page did not finish drawing"
+        assert "data-error" not in body_tag(dom), body_tag(dom)
         assert f"t = {t:.2f} s" in dom  # the slider's time, and the readouts beside it
         rect = canvas_rect(dom)
         pixels, colours = airplane_pixels(shot, rect)
@@ -316,8 +317,43 @@ def test_browser_modes_animate(note_run, browser_dir):
     assert moved > 0.1, f"the dutch roll did not move the airplane ({moved:.1%} of its pixels)"
 
 
+def body_tag(dom):
+    return re.search(r"<body[^>]*>", dom).group(0)
+
+
+def test_browser_every_control_works(note_run, browser_dir):
+    """Every tab, every mode, the configuration and amplitude, the slider, follow, play and
+    pause used once by the page's self-test; no error on the way."""
+    dom = browse(note_run[0] / "computed.html", "selftest=1", browser_dir)
+    body = body_tag(dom)
+    assert 'data-selftest="t = 50.00 s of 100.0 s"' in body, body
+    assert "data-error" not in body, body
+
+
 def test_browser_without_webgl_says_so(note_run, browser_dir):
     dom = browse(note_run[0] / "computed.html", "tab=flight", browser_dir,
                  extra=["--disable-webgl", "--disable-3d-apis"])
     assert 'data-ready="error"' in dom
     assert "WebGL" in re.search(r'<div id="error">(.*?)</div>', dom, re.S).group(1)
+
+
+def test_paper_writes_the_view(tmp_path):
+    """paper's view.html: the note's run at 0 deg (the spiral), the modes at 0 and 8 deg, linked
+    from index.html."""
+    run("paper", "--out", tmp_path)
+    index = (tmp_path / "index.html").read_text(encoding="utf-8")
+    assert 'href="view.html"' in index
+    data = page_data(tmp_path / "view.html")
+    assert [a["label"] for a in data["airframes"]] == ["dihedral 0°", "dihedral 8°"]
+    (flight,) = data["flights"]
+    assert flight["airframe"] == 0 and "dihedral 0°" in flight["label"]
+    rows = read_csv(run("simulate", "--dihedral-deg", "0").stdout)
+    check_flight_against_csv(flight, rows, rel=1e-9)
+    for mset, dihedral in zip(data["mode_sets"], (0, 8)):
+        ref = json.loads(run("modes", "--dihedral-deg", dihedral, "--json").stdout)
+        assert [m["name"] for m in mset["modes"]] == [m["name"] for m in ref["modes"]]
+        for page, cli in zip(mset["modes"], ref["modes"]):
+            assert page["real_per_s"] == pytest.approx(cli["real_per_s"], rel=1e-10)
+            assert page["imag_rad_s"] == pytest.approx(cli["imag_rad_s"], rel=1e-10, abs=1e-14)
+    spiral = [next(m for m in s["modes"] if m["name"] == "spiral") for s in data["mode_sets"]]
+    assert spiral[0]["real_per_s"] > 0 > spiral[1]["real_per_s"]  # the note's answer

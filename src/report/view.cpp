@@ -1,4 +1,4 @@
-#include "airplane/view.hpp"
+#include "airplane/report/view.hpp"
 
 #include <dlfcn.h>
 #include <fmt/format.h>
@@ -287,6 +287,19 @@ ViewModes view_modes(const Airframe& airframe, double altitude, std::string labe
   return m;
 }
 
+ViewScene note_view_scene(const Airframe& at_0, const Airframe& at_8, double altitude) {
+  ViewScene scene;
+  scene.title = fmt::format("{}: the note's spiral and the modes in 3-D", at_0.name);
+  scene.airframes.push_back({"dihedral 0°", at_0});
+  scene.airframes.push_back({"dihedral 8°", at_8});
+  ViewFlight run = thin_rows(fly_note_run(at_0, altitude), view_max_rows);
+  run.label.insert(std::string_view("the note's run").size(), " at dihedral 0°");
+  scene.flights.push_back(std::move(run));
+  scene.mode_sets.push_back(view_modes(at_0, altitude, "dihedral 0°", 0));
+  scene.mode_sets.push_back(view_modes(at_8, altitude, "dihedral 8°", 1));
+  return scene;
+}
+
 ViewFlight thin_rows(const ViewFlight& flight, std::size_t max_rows) {
   ViewFlight out = flight;
   const std::size_t n = flight.rows.size();
@@ -339,11 +352,12 @@ fs::path view_files_dir() {
   std::vector<fs::path> candidates;
   if (const char* env = std::getenv("AIRPLANE_VIEW_DIR"); env && *env) candidates.emplace_back(env);
   const fs::path bin = own_binary();
-  if (!bin.empty())
+  if (!bin.empty()) {
+    // Installed: PREFIX/bin/airplane and PREFIX/share/airplane/view; a build tree: the
+    // program and share/airplane/view side by side.
     candidates.push_back(bin.parent_path().parent_path() / AIRPLANE_INSTALL_DATADIR / "view");
-#ifdef AIRPLANE_SOURCE_VIEW_DIR
-  candidates.emplace_back(AIRPLANE_SOURCE_VIEW_DIR);
-#endif
+    candidates.push_back(bin.parent_path() / "share/airplane/view");
+  }
   std::string tried;
   for (const fs::path& p : candidates) {
     std::error_code ec;

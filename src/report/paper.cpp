@@ -1,4 +1,4 @@
-#include "airplane/paper.hpp"
+#include "airplane/report/paper.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -13,11 +13,12 @@
 #include "airplane/error.hpp"
 #include "airplane/io/atomic_file.hpp"
 #include "airplane/io/csv.hpp"
-#include "airplane/io/json.hpp"
 #include "airplane/io/model_file.hpp"
-#include "airplane/io/report.hpp"
-#include "airplane/io/svg.hpp"
 #include "airplane/bundled_models.hpp"
+#include "airplane/report/json.hpp"
+#include "airplane/report/plot.hpp"
+#include "airplane/report/three_view.hpp"
+#include "airplane/report/view.hpp"
 #include "airplane/rule.hpp"
 #include "airplane/study.hpp"
 #include "airplane/version.hpp"
@@ -83,19 +84,14 @@ class Writer {
       csv += "\n";
     }
     text(t.name + ".csv", csv);
-    JsonWriter j;
-    j.begin_object().field("title", t.title);
-    j.key("rows").begin_array();
+    Json rows = Json::array();
     for (const auto& row : t.rows) {
-      j.begin_object();
-      for (std::size_t i = 0; i < row.size(); ++i) {
-        if (const auto* s = std::get_if<std::string>(&row[i])) j.field(t.columns[i], *s);
-        else j.field(t.columns[i], std::get<double>(row[i]));
-      }
-      j.end_object();
+      Json r = Json::object();
+      for (std::size_t i = 0; i < row.size(); ++i)
+        std::visit([&](const auto& v) { r[t.columns[i]] = v; }, row[i]);
+      rows.push_back(std::move(r));
     }
-    j.end_array().end_object();
-    text(t.name + ".json", j.str() + "\n");
+    text(t.name + ".json", dump({{"title", t.title}, {"rows", std::move(rows)}}) + "\n");
   }
 
   const std::vector<fs::path>& files() const { return files_; }
@@ -281,14 +277,10 @@ PaperResult write_paper(const PaperOptions& o) {
                             m.damping_ratio, m.period, m.stable ? m.time_to_half : m.time_to_double});
   out.table(modes_t);
   {
-    JsonWriter j;
-    j.begin_object();
-    j.key("modes").begin_array();
-    for (const Mode& m : flat.modes) write_json(j, m);
-    j.end_array();
-    write_linearization_fields(j, flat.linearization);
-    j.end_object();
-    out.text("linearization.json", j.str() + "\n");
+    Json j = {{"modes", Json::array()}};
+    for (const Mode& m : flat.modes) j["modes"].push_back(to_json(m));
+    j.update(to_json(flat.linearization));
+    out.text("linearization.json", dump(j) + "\n");
   }
 
   Table sweep_t{"sweep", "Dihedral sweep: the note's run (1° sideslip, 100 s) and the linear spiral mode",
@@ -300,11 +292,11 @@ PaperResult write_paper(const PaperOptions& o) {
                             yaw_rate_at(c, 50.0), yaw_rate_at(c, 100.0)});
   out.table(sweep_t);
   {
-    JsonWriter j;
-    j.begin_object().key("cases").begin_array();
-    for (const CaseResult& c : sweep) write_json(j, c, "dihedral_deg");
-    j.end_array().field("neutral_dihedral_deg", neutral_deg(neutral)).end_object();
-    out.text("sweep-full.json", j.str() + "\n");
+    Json cases = Json::array();
+    for (const CaseResult& c : sweep) cases.push_back(to_json(c, "dihedral_deg"));
+    out.text("sweep-full.json",
+             dump({{"cases", std::move(cases)}, {"neutral_dihedral_deg", neutral_deg(neutral)}}) +
+                 "\n");
   }
 
   Table rule_t{"rule", "Rule of thumb, eq. (1): κ (eq. 24) and Γ0", {"quantity", "note", "ours"}, {}};
@@ -318,9 +310,7 @@ PaperResult write_paper(const PaperOptions& o) {
                  {"Γ0 simulated (spiral eigenvalue = 0), deg", std::string("between 6 and 8"), neutral_deg(neutral)}};
   out.table(rule_t);
   {
-    JsonWriter j;
-    write_json(j, rule);
-    out.text("rule-full.json", j.str() + "\n");
+    out.text("rule-full.json", dump(to_json(rule)) + "\n");
   }
 
   Table planform_t{"planforms", "Section IV in simulation: neutral dihedral by planform",
@@ -343,9 +333,7 @@ PaperResult write_paper(const PaperOptions& o) {
                            r.percent.y(), r.percent.z(), static_cast<double>(r.steps)});
   out.table(conv_t);
   {
-    JsonWriter j;
-    write_json(j, conv);
-    out.text("table-a1-full.json", j.str() + "\n");
+    out.text("table-a1-full.json", dump(to_json(conv)) + "\n");
   }
   Table note_a1{"table-a1-note", "Table A1 as the note prints it (read in full)",
                 {"Δt, s", "ω_x, rad/s", "ω_y, rad/s", "ω_z, rad/s"}, {}};
@@ -530,6 +518,9 @@ PaperResult write_paper(const PaperOptions& o) {
   h += "<div class=\"why\">Every figure the note gives is kept. Fig. 1 placed the masses; it is lost, so the "
        "masses sit where a Cessna 150 carries them, and the wing's station was set so that the airframe trims "
        "at the note's α = −1.9° (docs/model.md).</div>\n";
+  h += "<p class=\"files\">In 3-D, in the browser: <a href=\"view.html\">view.html</a>, the airframe, the "
+       "note's run at Γ = 0 (the spiral) and the modes at Γ = 0 and 8°, animated (it works offline; "
+       "docs/view.md).</p>\n";
   h += "<h2>Trim</h2>\n" + html_table(trim_t, 5);
   h += fmt::format("<div class=\"why\">α and the calibrated airspeed match the note ({} and {} kt). The lift "
                    "slope of the table (0.093/deg) is the one the note's own trim figures imply. The glide "
@@ -626,6 +617,13 @@ PaperResult write_paper(const PaperOptions& o) {
        "\"Appendix A, by Cauchy\" means Appendix B. \"51 bit mantissa\": IEEE doubles store 52 bits.</li>\n</ul>\n";
   h += "<p>Reproduce with <code>airplane paper --out DIR</code>. Conventions, equations and the model are in "
        "docs/.</p>\n</body></html>\n";
+  // The 3-D view (docs/view.md): the note's run at Γ = 0, the spiral, and the modes at 0 and
+  // 8 deg, each airframe compiled with the dihedral as the sweep's cases are.
+  stage("the 3-D view");
+  const auto at_dihedral = [&](double deg) {
+    return compile(edited(spec, resolve_overrides(spec, dihedral_overrides(spec, deg))));
+  };
+  out.text("view.html", view_page(note_view_scene(at_dihedral(0.0), at_dihedral(8.0), o.altitude)));
   out.text("index.html", h);
 
   PaperResult r;

@@ -71,6 +71,10 @@ ViewModes view_modes(const Airframe& airframe, double altitude, std::string labe
 /// The samples of a flight a page keeps at most (a 100 s run: one every 0.1 s).
 inline constexpr std::size_t view_max_rows = 1001;
 
+/// The page of the note's reproduction: the note's run of `at_0` (the airframe at 0 deg of
+/// dihedral: the spiral) and the modes of `at_0` and `at_8` (8 deg), trimmed at `altitude` m.
+ViewScene note_view_scene(const Airframe& at_0, const Airframe& at_8, double altitude);
+
 /// At most `max_rows` rows of `flight`, evenly strided from the first, and always the last.
 ViewFlight thin_rows(const ViewFlight& flight, std::size_t max_rows);
 
@@ -94,8 +98,9 @@ ModeShape mode_shape(const Mode& mode, const State& reference);
 nlohmann::json view_json(const ViewScene& scene);
 
 /// The folder of the page's files (view.html, view.css, view.js). Searched in order:
-/// $AIRPLANE_VIEW_DIR; PREFIX/share/airplane/view next to the library or program; the
-/// source tree's web/view. Throws InputError if none holds view.html.
+/// $AIRPLANE_VIEW_DIR; PREFIX/share/airplane/view for the installed program (PREFIX/bin);
+/// share/airplane/view in the program's own folder (a build tree, where CMake copies them).
+/// Throws InputError if none holds view.html.
 std::filesystem::path view_files_dir();
 
 /// The folder of three.js r111 (three.min.js and examples/js/controls/OrbitControls.js, as
