@@ -53,6 +53,7 @@ add_library(airplane_lib
   src/study/neutral_dihedral.cpp
   src/study/planforms.cpp
   src/trim.cpp
+  src/vortex_lattice.cpp
   src/io/airfoil_file.cpp
   src/io/atomic_file.cpp
   src/io/csv.cpp

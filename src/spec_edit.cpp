@@ -39,6 +39,10 @@ const char* to_string(SpecField f) {
       return "area";
     case SpecField::strips:
       return "strips";
+    case SpecField::lattice_strips:
+      return "lattice_strips";
+    case SpecField::lattice_chordwise:
+      return "lattice_chordwise";
     case SpecField::incidence:
       return "incidence";
     case SpecField::dihedral:
@@ -120,6 +124,16 @@ void apply_surface(SurfaceSpec& s, const SpecEdit& e) {
         not_a_number(e, fmt::format("expected a whole number from 1 to 10000, found {}", e.value));
       s.strips = static_cast<int>(e.value);
       return;
+    case SpecField::lattice_strips:
+    case SpecField::lattice_chordwise: {
+      if (e.component != -1) not_a_number(e, "not a vector or list");
+      const double most = e.field == SpecField::lattice_strips ? 200.0 : 50.0;
+      if (!(e.value >= 1.0 && e.value <= most && e.value == std::floor(e.value)))
+        not_a_number(e, fmt::format("expected a whole number from 1 to {}, found {}", most, e.value));
+      (e.field == SpecField::lattice_strips ? s.lattice_strips : s.lattice_chordwise) =
+          static_cast<int>(e.value);
+      return;
+    }
     case SpecField::strip_mass:
       if (e.component < 0 || static_cast<std::size_t>(e.component) >= s.strip_mass.size())
         not_a_number(e, fmt::format("expected a strip from 0 to {}", s.strip_mass.size()));

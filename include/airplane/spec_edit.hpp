@@ -21,7 +21,7 @@ enum class SpecSection { airfoil, mass, surface, panel };
 ///   airfoil: cd0 (the table's minimum drag, dimensionless);
 ///   mass:    mass (kg), position (m, component 0 ... 2);
 ///   surface: root (m, component 0 ... 2), span (m), area (m^2), strips (a whole number),
-///            incidence (rad), dihedral (rad), strip_mass (kg, component 0 ... strips - 1);
+///            lattice_strips, lattice_chordwise (whole numbers), incidence (rad), dihedral (rad), strip_mass (kg, component 0 ... strips - 1);
 ///   panel:   position (m, component 0 ... 2), area (m^2), chord (m), mass (kg),
 ///            incidence (rad), dihedral (rad) (the axes are made again from both angles).
 enum class SpecField {
@@ -32,6 +32,8 @@ enum class SpecField {
   span,
   area,
   strips,
+  lattice_strips,
+  lattice_chordwise,
   incidence,
   dihedral,
   strip_mass,

@@ -101,6 +101,13 @@ PointMassSpec read_mass(const toml::table& t, const std::string& file, std::size
   return m;
 }
 
+// A whole number of a surface with the key table's range, or `fallback` when it is absent.
+long long whole(Fields& f, SpecSection section, std::string_view key, long long fallback) {
+  const io::Range& r = check(section, key);
+  return f.integer(key, static_cast<long long>(r.lo),
+                   static_cast<long long>(r.hi), fallback);
+}
+
 SurfaceSpec read_surface(const toml::table& t, const std::string& file, std::size_t index) {
   constexpr SpecSection surface = SpecSection::surface;
   SurfaceSpec s;
@@ -112,9 +119,7 @@ SurfaceSpec read_surface(const toml::table& t, const std::string& file, std::siz
   s.root = f.vector("root", Dimension::length);
   s.span = f.quantity("span", Dimension::length, check(surface, "span"));
   s.area = f.quantity("area", Dimension::area, check(surface, "area"));
-  const io::Range& strips = check(surface, "strips");
-  s.strips = static_cast<int>(
-      f.integer("strips", static_cast<long long>(strips.lo), static_cast<long long>(strips.hi), 1));
+  s.strips = static_cast<int>(whole(f, surface, "strips", 1));
   const std::string planform =
       f.choice("planform", {"rectangular", "elliptic", "triangular"}, "rectangular");
   s.planform = planform == "elliptic"     ? Planform::elliptic
@@ -126,6 +131,11 @@ SurfaceSpec read_surface(const toml::table& t, const std::string& file, std::siz
       f.optional_quantity("dihedral", Dimension::angle, check(surface, "dihedral")).value_or(0.0);
   s.mirror = f.flag("mirror", true);
   s.opposed_pair = f.flag("opposed_pair", false);
+  s.lattice_strips = static_cast<int>(whole(f, surface, "lattice_strips", 0));
+  s.lattice_chordwise = static_cast<int>(whole(f, surface, "lattice_chordwise", 0));
+  s.lattice_spacing = f.choice("lattice_spacing", {"cosine", "equal"}, "cosine") == "equal"
+                          ? LatticeSpacing::equal
+                          : LatticeSpacing::cosine;
   s.strip_mass = f.optional_list("strip_mass", Dimension::mass, check(surface, "strip_mass"))
                      .value_or(std::vector<double>{});
   if (!s.strip_mass.empty() && s.strip_mass.size() != static_cast<std::size_t>(s.strips)) {
@@ -229,6 +239,8 @@ AirframeSpec parse_model(std::string_view text, const std::string& file_label,
     Fields m(*model, file_label, "[model]");
     spec.name = m.optional_text("name").value_or("");
     spec.description = m.optional_text("description").value_or("");
+    spec.aerodynamics = *aero_model_named(
+        m.choice("aerodynamics", {"strip", "vortex-lattice", "lifting-line"}, "strip"));
     m.finish();
   }
   if (spec.name.empty()) spec.name = std::filesystem::path(file_label).stem().string();

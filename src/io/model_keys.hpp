@@ -48,6 +48,18 @@ inline const std::vector<NumberKey>& number_keys() {
        Dimension::length,
        {1.0, 10000.0, false, "from 1 to 10000"},
        SpecField::strips},
+      {surface,
+       "lattice_strips",
+       whole,
+       Dimension::length,
+       {1.0, 200.0, false, "from 1 to 200"},
+       SpecField::lattice_strips},
+      {surface,
+       "lattice_chordwise",
+       whole,
+       Dimension::length,
+       {1.0, 50.0, false, "from 1 to 50"},
+       SpecField::lattice_chordwise},
       {surface, "incidence", quantity, Dimension::angle, within_deg(90), SpecField::incidence},
       {surface, "dihedral", quantity, Dimension::angle, within_deg(90), SpecField::dihedral},
       {surface, "strip_mass", list, Dimension::mass, non_negative(), SpecField::strip_mass},
@@ -76,7 +88,7 @@ inline std::vector<std::string> other_keys(SpecSection section) {
     case SpecSection::mass:
       return {"name"};
     case SpecSection::surface:
-      return {"name", "role", "airfoil", "planform", "mirror", "opposed_pair"};
+      return {"name", "role", "airfoil", "planform", "mirror", "opposed_pair", "lattice_spacing"};
     case SpecSection::panel:
       return {"name", "role", "airfoil", "axes"};
   }
