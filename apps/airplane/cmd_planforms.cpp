@@ -19,9 +19,11 @@ struct Options {
 };
 
 int run(const Options& o) {
-  std::vector<std::string> files;
-  for (const std::string& m : o.models) files.push_back(resolve_model(m).string());
-  const std::vector<PlanformResult> res = planform_study(files, o.altitude_ft * u::ft, o.threads, set_overrides(o.set));
+  // --set applies to every model, resolved against each.
+  const std::vector<Override> set = set_overrides(o.set);
+  std::vector<AirframeSpec> models;
+  for (const std::string& m : o.models) models.push_back(read_edited(m, set));
+  const std::vector<PlanformResult> res = planform_study(models, o.altitude_ft * u::ft, o.threads);
   const PlanformResult& ref = res.front();
   if (o.json) {
     Json rows = Json::array();
@@ -35,7 +37,7 @@ int run(const Options& o) {
   for (const PlanformResult& p : res)
     fmt::print("  {:<24} {:8.4f} {:8.4f} {:10.3f} {:10.3f} {:10.3f} {:10.3f} {:10.3f}\n", p.model,
                p.kappa_exact, p.kappa_model, p.gamma0_rule / u::deg, p.gamma0_rule_model / u::deg,
-               p.neutral.dihedral_deg, p.neutral.dihedral_deg / ref.neutral.dihedral_deg,
+               p.neutral.dihedral / u::deg, p.neutral.dihedral / ref.neutral.dihedral,
                p.kappa_exact / ref.kappa_exact);
   return 0;
 }
@@ -52,8 +54,7 @@ void add_planforms(CLI::App& app, Registry& r) {
                   "cessna150 cessna150-elliptic cessna150-triangular)");
   add_set_option(cmd, o->set);
   add_altitude_option(cmd, o->altitude_ft);
-  cmd->add_option("--threads", o->threads, "worker threads (default: all cores)")
-      ->check(CLI::Range(1, 1024));
+  add_threads_option(cmd, o->threads);
   cmd->add_flag("--json", o->json, "print one JSON object on stdout");
   r.add(cmd, [o] { return run(*o); });
 }

@@ -57,8 +57,7 @@ std::vector<std::complex<double>> avl_eigenvalues(const std::string& file) {
 // The note's airframe with the vortex lattice of the AVL run (wing 24 strips a side x 10
 // chordwise, tail 12 x 8, fin 12 x 8, cosine).
 Airframe lattice_airframe(double dihedral_deg, int scale_num = 1, int scale_den = 1) {
-  const ModelSource s = bundled("cessna150");
-  AirframeSpec spec = s.spec(dihedral_overrides(s, dihedral_deg));
+  AirframeSpec spec = with_dihedral(bundled("cessna150"), dihedral_deg * units::deg, {"test"});
   spec.aerodynamics = AeroModel::vortex_lattice;
   for (SurfaceSpec& surf : spec.surfaces) {
     const bool wing = surf.role == SurfaceRole::wing;
