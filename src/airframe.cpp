@@ -152,8 +152,8 @@ struct Geometry {
                  int airfoil, int surface, double station) {
     af.panels.push_back({r, e_c, n, e_c.cross(n), area, chord, airfoil, surface, station});
   }
-  void add_mass(double mass, const Vec3& r, std::string name) {
-    masses.push_back({mass, r});
+  void add_mass(double mass, const Vec3& r, std::string name, const Mat3& inertia = Mat3::Zero()) {
+    masses.push_back({mass, r, inertia});
     af.mass_names.push_back(std::move(name));
   }
 };
@@ -393,7 +393,13 @@ Airframe compile(const AirframeSpec& spec, SimdVariant simd) {
 
   // Panels and masses in datum axes first; the CG shift comes once the masses are known.
   Geometry g{af, {}, {}, {}};
-  for (const PointMassSpec& m : spec.masses) g.add_mass(m.mass, m.position, m.name);
+  for (const PointMassSpec& m : spec.masses) {
+    // The item's own tensor, checked again here: an edit may have changed one of its numbers.
+    if (const std::string fault = inertia_fault(m.inertia); !fault.empty())
+      throw InputError(best(m.inertia_where, m.where),
+                       fmt::format("mass '{}': inertia: {}", m.name, fault));
+    g.add_mass(m.mass, m.position, m.name, m.inertia);
+  }
   for (const SurfaceSpec& s : spec.surfaces) expand_surface(s, airfoils, g);
   for (const PanelSpec& p : spec.panels) add_explicit_panel(p, airfoils, g);
 

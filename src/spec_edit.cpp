@@ -5,6 +5,7 @@
 #include <cmath>
 #include <string>
 
+#include "airplane/mass.hpp"
 #include "airplane/units.hpp"
 
 namespace airplane {
@@ -51,6 +52,8 @@ const char* to_string(SpecField f) {
       return "strip_mass";
     case SpecField::chord:
       return "chord";
+    case SpecField::inertia:
+      return "inertia";
   }
   return "?";
 }
@@ -96,6 +99,18 @@ void apply_mass(PointMassSpec& m, const SpecEdit& e) {
     case SpecField::position:
       element(m.position, e) = e.value;
       return;
+    case SpecField::inertia: {
+      // One of the six numbers [Ixx, Iyy, Izz, Ixy, Ixz, Iyz] (mass.hpp); the tensor is made
+      // again from all six, and remembers the edit as where it was last given, so that
+      // compile() names the --set when the edited tensor is not physical.
+      if (e.component < 0 || e.component > 5)
+        not_a_number(e, "expected a component 0 ... 5 (Ixx, Iyy, Izz, Ixy, Ixz, Iyz)");
+      InertiaComponents c = inertia_components(m.inertia);
+      c[static_cast<std::size_t>(e.component)] = e.value;
+      m.inertia = inertia_tensor(c);
+      m.inertia_where = e.origin;
+      return;
+    }
     default:
       not_a_number(e, "not a field of a mass");
   }

@@ -13,6 +13,7 @@ add_executable(airplane_tests
   unit/integrate_test.cpp
   unit/json_test.cpp
   unit/linearize_test.cpp
+  unit/mass_test.cpp
   unit/math_test.cpp
   unit/model_file_test.cpp
   unit/modes_test.cpp

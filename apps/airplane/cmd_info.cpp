@@ -57,6 +57,19 @@ int run(const ModelOptions& o) {
   fmt::print("  inertia about CG  slug ft^2, body axes\n");
   for (int i = 0; i < 3; ++i)
     fmt::print("                    [{:10.2f} {:10.2f} {:10.2f}]\n", I(i, 0), I(i, 1), I(i, 2));
+  // Items with an inertia of their own about their own CG (already in the tensor above, by
+  // the parallel-axis theorem): Ixx Iyy Izz and the products Ixy Ixz Iyz = int x y dm, ...
+  bool header = false;
+  for (std::size_t k = 0; k < af.masses.size(); ++k) {
+    if (af.masses[k].inertia.isZero(0.0)) continue;
+    if (!header)
+      fmt::print("  own inertia       slug ft^2 about the item's CG: Ixx Iyy Izz, Ixy Ixz Iyz\n");
+    header = true;
+    const InertiaComponents c = inertia_components(af.masses[k].inertia / u::slug_ft2);
+    fmt::print("    {:<15} {:.4g} {:.4g} {:.4g}, {:.4g} {:.4g} {:.4g}\n",
+               k < af.mass_names.size() ? af.mass_names[k] : std::string("?"), c[0], c[1], c[2],
+               c[3], c[4], c[5]);
+  }
   if (wing.present)
     fmt::print("  wing              S {:.1f} ft^2, b {:.2f} ft, dihedral {:.2f} deg\n",
                wing.area / u::ft2, af.reference_span / u::ft, dihedral_deg);

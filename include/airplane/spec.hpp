@@ -46,13 +46,18 @@ const char* to_string(LatticeSpacing spacing);
 /// any other name.
 std::optional<AeroModel> aero_model_named(std::string_view name);
 
-/// A named point mass of the spec.
+/// A named mass item of the spec: a point mass, or a body with its own inertia tensor about
+/// its own CG.
 struct PointMassSpec {
   std::string name;
   double mass = 0.0;             ///< kg
-  Vec3 position = Vec3::Zero();  ///< m, datum axes
+  Vec3 position = Vec3::Zero();  ///< m, the item's CG, datum axes
+  /// kg m^2, the item's own inertia tensor about its own CG, datum axes (zero: a point mass);
+  /// the off-diagonal elements are minus the products of inertia (mass.hpp).
+  Mat3 inertia = Mat3::Zero();
   SourceLocation where;          ///< the item in its file
   SourceLocation name_where;     ///< its name's value (empty: use `where`)
+  SourceLocation inertia_where;  ///< where its inertia was last given (file value or --set)
 };
 
 /// A surface generator: a straight, unswept quarter-chord line from `root`, cut into strips

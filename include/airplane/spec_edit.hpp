@@ -19,9 +19,11 @@ enum class SpecSection { airfoil, mass, surface, panel };
 
 /// The number an edit replaces. Which fields each section has:
 ///   airfoil: cd0 (the table's minimum drag, dimensionless);
-///   mass:    mass (kg), position (m, component 0 ... 2);
+///   mass:    mass (kg), position (m, component 0 ... 2), inertia (kg m^2, component 0 ... 5:
+///            Ixx, Iyy, Izz, Ixy, Ixz, Iyz of the item's own tensor, mass.hpp);
 ///   surface: root (m, component 0 ... 2), span (m), area (m^2), strips (a whole number),
-///            lattice_strips, lattice_chordwise (whole numbers), incidence (rad), dihedral (rad), strip_mass (kg, component 0 ... strips - 1);
+///            lattice_strips, lattice_chordwise (whole numbers), incidence (rad), dihedral (rad),
+///            strip_mass (kg, component 0 ... strips - 1);
 ///   panel:   position (m, component 0 ... 2), area (m^2), chord (m), mass (kg),
 ///            incidence (rad), dihedral (rad) (the axes are made again from both angles).
 enum class SpecField {
@@ -37,7 +39,8 @@ enum class SpecField {
   incidence,
   dihedral,
   strip_mass,
-  chord
+  chord,
+  inertia
 };
 
 const char* to_string(SpecSection section);

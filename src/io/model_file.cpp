@@ -12,6 +12,7 @@
 #include "airplane/io/airfoil_file.hpp"
 #include "airplane/io/overrides.hpp"
 #include "airplane/io/text_file.hpp"
+#include "airplane/mass.hpp"
 #include "model_keys.hpp"
 #include "toml_fields.hpp"
 
@@ -97,6 +98,26 @@ PointMassSpec read_mass(const toml::table& t, const std::string& file, std::size
   m.name = item_name(f, m.name_where);
   m.mass = f.quantity("mass", Dimension::mass, check(SpecSection::mass, "mass"));
   m.position = f.vector("position", Dimension::length);
+  // The item's own inertia about its own CG, as AVL's mass file gives it: [Ixx, Iyy, Izz] or
+  // [Ixx, Iyy, Izz, Ixy, Ixz, Iyz], products of inertia Ixy = int x y dm (mass.hpp).
+  const io::NumberKey& inertia = io::number_key(SpecSection::mass, "inertia");
+  if (const auto list = f.optional_list(inertia.name, inertia.dim, inertia.range)) {
+    const toml::node* node = nullptr;
+    std::string key;
+    for (const auto& [k, n] : t)
+      if (k.str().rfind("inertia_", 0) == 0) node = &n, key = std::string(k.str());
+    if (list->size() != 3 && list->size() != 6)
+      f.fail(*node, key,
+             fmt::format("expected 3 numbers [Ixx, Iyy, Izz] or 6 [Ixx, Iyy, Izz, Ixy, Ixz, "
+                         "Iyz], found {}",
+                         list->size()));
+    InertiaComponents c{};
+    std::copy(list->begin(), list->end(), c.begin());
+    m.inertia = inertia_tensor(c);
+    m.inertia_where = f.where(*node);
+    if (const std::string fault = inertia_fault(m.inertia); !fault.empty())
+      f.fail(*node, key, fault);
+  }
   f.finish();
   return m;
 }

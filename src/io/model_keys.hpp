@@ -39,6 +39,9 @@ inline const std::vector<NumberKey>& number_keys() {
       {airfoil, "cd0", number, Dimension::length, {0.0, 1.0, false, "from 0 to 1"}, SpecField::cd0},
       {mass, "mass", quantity, Dimension::mass, positive(), SpecField::mass},
       {mass, "position", vector, Dimension::length, any, SpecField::position},
+      // Each number of the tensor may have either sign; the tensor as a whole is checked
+      // (inertia_fault(), mass.hpp) when it is read and again when it is compiled.
+      {mass, "inertia", list, Dimension::inertia, any, SpecField::inertia},
       {surface, "root", vector, Dimension::length, any, SpecField::root},
       {surface, "span", quantity, Dimension::length, positive(), SpecField::span},
       {surface, "area", quantity, Dimension::area, positive(), SpecField::area},

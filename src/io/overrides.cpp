@@ -198,7 +198,10 @@ SpecEdit resolve_override(const AirframeSpec& spec, const Override& o) {
   // Arrays are set one element at a time.
   std::size_t entries = 0;
   if (field->shape == KeyShape::vector) entries = 3;
-  if (field->shape == KeyShape::list) entries = spec.surfaces[item].strip_mass.size();
+  // A list: a surface's strip masses (one per strip), or the six numbers of a mass's own
+  // inertia (present whether the file gave them or not: a point mass's are zero).
+  if (field->shape == KeyShape::list)
+    entries = field->field == SpecField::inertia ? 6 : spec.surfaces[item].strip_mass.size();
   const bool array = field->shape == KeyShape::vector || field->shape == KeyShape::list;
   if (k.index >= 0) {
     if (!array || entries == 0)

@@ -34,6 +34,10 @@ constexpr UnitEntry unit_table[] = {
     {Dimension::velocity, "kt", units::kt},
     {Dimension::angular_rate, "deg_s", units::deg},
     {Dimension::angular_rate, "rad_s", 1.0},
+    {Dimension::inertia, "slug_ft2", units::slug_ft2},
+    {Dimension::inertia, "kg_m2", 1.0},
+    {Dimension::inertia, "lb_ft2", units::lb * units::ft2},
+    {Dimension::inertia, "lb_in2", units::lb * units::inch * units::inch},
 };
 
 }  // namespace
@@ -52,6 +56,8 @@ const char* dimension_name(Dimension d) {
       return "a velocity";
     case Dimension::angular_rate:
       return "an angular rate";
+    case Dimension::inertia:
+      return "a moment of inertia";
   }
   return "a quantity";
 }

@@ -292,6 +292,15 @@ Json info_json(const Airframe& af) {
                         {"planform", to_string(s.planform)},
                         {"panels", s.panel_count},
                         {"cp_from_cg_ft", to_json(Vec3(s.cp_cg_b / u::ft))}});
+  // The items that carry their own inertia tensor (about their own CG, body axes), already
+  // summed into inertia_slug_ft2 by the parallel-axis theorem.
+  Json own_inertia = Json::array();
+  for (std::size_t k = 0; k < af.masses.size(); ++k)
+    if (!af.masses[k].inertia.isZero(0.0))
+      own_inertia.push_back(
+          {{"name", k < af.mass_names.size() ? af.mass_names[k] : std::string()},
+           {"mass_lb", af.masses[k].mass / u::lb},
+           {"inertia_slug_ft2", to_json(Mat3(af.masses[k].inertia / u::slug_ft2))}});
   return {{"model", af.name},
           {"file", af.source},
           {"weight_lb", af.mass / u::lb},
@@ -307,6 +316,7 @@ Json info_json(const Airframe& af) {
           {"fin_arm_ft", fin.arm / u::ft},
           {"panel_count", af.panels.size()},
           {"mass_count", af.masses.size()},
+          {"own_inertia", std::move(own_inertia)},
           {"surfaces", std::move(surfaces)}};
 }
 

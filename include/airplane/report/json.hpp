@@ -54,8 +54,10 @@ Json to_json(const PlanformResult& p, const PlanformResult& reference);
 /// The mass properties and geometry of an airframe (`airplane info`): model, file,
 /// weight_lb, mass_kg, cg_ft, inertia_slug_ft2, wing_area_ft2, span_ft, dihedral_deg,
 /// htail_area_ft2, htail_arm_ft, fin_area_ft2, fin_arm_ft (areas summed over the surfaces of
-/// a role, arms area-weighted), panel_count, mass_count and surfaces [{name, role, area_ft2,
-/// span_ft, dihedral_deg, incidence_deg, planform, panels, cp_from_cg_ft}].
+/// a role, arms area-weighted), panel_count, mass_count, own_inertia [{name, mass_lb,
+/// inertia_slug_ft2}] (the items with an inertia tensor of their own about their own CG,
+/// included in inertia_slug_ft2) and surfaces [{name, role, area_ft2, span_ft, dihedral_deg,
+/// incidence_deg, planform, panels, cp_from_cg_ft}].
 Json info_json(const Airframe& af);
 
 /// The text of a JSON value as the command line prints it: numbers with 12 significant
