@@ -262,9 +262,11 @@ std::vector<double> sweep_values(const py::handle& spec) {
 
 class Model {
  public:
-  Model(const fs::path& file, const std::vector<Override>& overrides) {
+  Model(const fs::path& file, const std::vector<Override>& overrides,
+        std::optional<AeroModel> aero) {
     const AirframeSpec read = read_model(file);
     spec_ = edited(read, resolve_overrides(read, overrides));
+    if (aero) spec_.aerodynamics = *aero;
     description_ = spec_.description;
     name_ = compile(spec_).name;
   }
@@ -272,6 +274,7 @@ class Model {
   const std::string& name() const { return name_; }
   const std::string& file() const { return spec_.where.file; }
   const std::string& description() const { return description_; }
+  std::string aerodynamics() const { return to_string(spec_.aerodynamics); }
 
   std::string repr() const { return fmt::format("<airplane.Model '{}' from '{}'>", name_, file()); }
 
@@ -397,7 +400,8 @@ class Model {
   std::string description_;
 };
 
-Model load(const py::object& path, const std::optional<std::map<std::string, double>>& set) {
+Model load(const py::object& path, const std::optional<std::map<std::string, double>>& set,
+           const std::optional<std::string>& aero) {
   std::string arg = default_model;
   if (!path.is_none()) {
     const py::object os = py::module_::import("os");
@@ -406,7 +410,15 @@ Model load(const py::object& path, const std::optional<std::map<std::string, dou
   std::vector<Override> overrides;
   if (set)
     for (const auto& [key, value] : *set) overrides.push_back({key, value, "set"});
-  return Model(resolve(arg), std::move(overrides));
+  std::optional<AeroModel> model;
+  if (aero) {
+    model = aero_model_named(*aero);
+    if (!model)
+      throw InputError({"aero"}, fmt::format("expected strip, vortex-lattice or lifting-line, "
+                                             "found '{}'",
+                                             *aero));
+  }
+  return Model(resolve(arg), std::move(overrides), model);
 }
 
 }  // namespace
@@ -488,6 +500,9 @@ void define_module(py::module_& m) {
       .def_property_readonly("file", &Model::file, "The model file it was read from.")
       .def_property_readonly("description", &Model::description,
                              "The model file's description (may be empty).")
+      .def_property_readonly("aerodynamics", &Model::aerodynamics,
+                             "The aerodynamics model every call flies: 'strip' or "
+                             "'vortex-lattice' (load(aero=...), else the file's).")
       .def("__repr__", &Model::repr)
       .def("info", &Model::info, py::arg("dihedral_deg") = py::none(),
            "Mass properties and geometry, like `airplane info --json`.\n\n"
@@ -606,6 +621,7 @@ void define_module(py::module_& m) {
            "    fin_arm_ft, alpha_w_deg, alpha_w0_deg}.");
 
   m.def("load", &load, py::arg("path") = py::none(), py::arg("set") = py::none(),
+        py::arg("aero") = py::none(),
         "Reads a model.\n\n"
         "Parameters\n"
         "----------\n"
@@ -615,7 +631,11 @@ void define_module(py::module_& m) {
         "set : dict of str to float, or None\n"
         "    Numbers of the model file replaced before it is read, with the file's checks,\n"
         "    as the command line's --set: {'surface.fin.area_ft2': 15,\n"
-        "    'mass.engine.position_ft[0]': 2.0} (keys: docs/model-format.md).\n\n"
+        "    'mass.engine.position_ft[0]': 2.0} (keys: docs/model-format.md).\n"
+        "aero : str or None\n"
+        "    The aerodynamics model, as the command line's --aero: 'strip' (strip theory,\n"
+        "    the note's), 'vortex-lattice' (alias 'lifting-line'; docs/vortex-lattice.md);\n"
+        "    None: the model file's [model] aerodynamics, else strip.\n\n"
         "Returns\n"
         "-------\n"
         "Model\n\n"

@@ -13,6 +13,7 @@ namespace u = units;
 struct Options {
   std::vector<std::string> models = {"cessna150", "cessna150-elliptic", "cessna150-triangular"};
   std::vector<std::string> set;
+  std::string aero;  // --aero NAME (empty: each model file's)
   double altitude_ft = default_altitude_ft;
   int threads = 0;
   bool json = false;
@@ -22,16 +23,24 @@ int run(const Options& o) {
   // --set applies to every model, resolved against each.
   const std::vector<Override> set = set_overrides(o.set);
   std::vector<AirframeSpec> models;
-  for (const std::string& m : o.models) models.push_back(read_edited(m, set));
+  for (const std::string& m : o.models) {
+    models.push_back(read_edited(m, set));
+    apply_aero(models.back(), o.aero);
+  }
   const std::vector<PlanformResult> res = planform_study(models, o.altitude_ft * u::ft, o.threads);
   const PlanformResult& ref = res.front();
   if (o.json) {
     Json rows = Json::array();
     for (const PlanformResult& p : res) rows.push_back(to_json(p, ref));
+    for (std::size_t i = 0; i < rows.size(); ++i)
+      rows[i]["aerodynamics"] = to_string(models[i].aerodynamics);
     print_json({{"planforms", std::move(rows)}});
     return 0;
   }
-  fmt::print("Section IV: neutral dihedral by planform (ratios to {})\n", ref.model);
+  fmt::print("Section IV: neutral dihedral by planform (ratios to {}){}\n", ref.model,
+             o.aero.empty()
+                 ? ""
+                 : fmt::format(", {} aerodynamics", to_string(models.front().aerodynamics)));
   fmt::print("  {:<24} {:>8} {:>8} {:>10} {:>10} {:>10} {:>10} {:>10}\n", "model", "kappa", "k model",
              "rule, deg", "rule(k_m)", "sim, deg", "sim ratio", "kappa ratio");
   for (const PlanformResult& p : res)
@@ -53,6 +62,7 @@ void add_planforms(CLI::App& app, Registry& r) {
                   "model files or bundled names; the first is the reference (default: "
                   "cessna150 cessna150-elliptic cessna150-triangular)");
   add_set_option(cmd, o->set);
+  add_aero_option(cmd, o->aero);
   add_altitude_option(cmd, o->altitude_ft);
   add_threads_option(cmd, o->threads);
   cmd->add_flag("--json", o->json, "print one JSON object on stdout");

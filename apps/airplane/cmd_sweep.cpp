@@ -21,6 +21,7 @@ struct Options {
   std::string dihedral = "0:8:1";
   std::string param;  // KEY=FROM:TO:STEP
   std::vector<std::string> set;
+  std::string aero;  // --aero NAME (empty: the model file's)
   std::string shard = "1/1";
   std::string output;  // CSV file
   double altitude_ft = default_altitude_ft;
@@ -92,9 +93,13 @@ void write_csv(std::ostream& out, const Plan& p, const std::vector<CaseResult>& 
   for (const CaseResult& c : results) out << sweep_csv_row(c, !p.dihedral);
 }
 
-void print_table(const std::string& file, const Plan& p, const std::vector<CaseResult>& results) {
-  fmt::print("{}: the note's run (1 deg sideslip, 100 s) for each {}\n", file,
-             p.dihedral ? "dihedral" : p.value_key);
+void print_table(const AirframeSpec& model, const Plan& p, const std::vector<CaseResult>& results) {
+  // The aerodynamics is named when it is not the note's strip theory.
+  fmt::print("{}: the note's run (1 deg sideslip, 100 s) for each {}{}\n", model.where.file,
+             p.dihedral ? "dihedral" : p.value_key,
+             model.aerodynamics == AeroModel::strip
+                 ? ""
+                 : fmt::format(", {} aerodynamics", to_string(model.aerodynamics)));
   fmt::print("  {:>10} {:>12} {:>12} {:>7} {:>12} {:>12}{}\n", p.dihedral ? "dihedral" : "value",
              "spiral, 1/s", "fit, 1/s", "diff", "r(50 s)", "r(100 s)",
              p.dihedral ? "" : "  neutral dihedral");
@@ -118,7 +123,11 @@ void print_table(const std::string& file, const Plan& p, const std::vector<CaseR
 int run(const Options& o) {
   // Everything that can be bad input is checked before any case runs.
   const Shard shard = parse_shard(o.shard);
-  const AirframeSpec model = read_model(resolve_model(o.model));
+  const AirframeSpec model = [&] {
+    AirframeSpec m = read_model(resolve_model(o.model));
+    apply_aero(m, o.aero);
+    return m;
+  }();
   const std::vector<Override> base = set_overrides(o.set);
   const Plan plan = plan_of(o, model, base, shard);
   StudyOptions so;
@@ -158,7 +167,7 @@ int run(const Options& o) {
     file->commit();
   }
   if (o.json) {
-    Json j = {{"model", model.where.file}};
+    Json j = {{"model", model.where.file}, {"aerodynamics", to_string(model.aerodynamics)}};
     if (!plan.dihedral) j["parameter"] = plan.value_key;
     if (shard.count > 1) j["shard"] = {{"index", shard.index}, {"count", shard.count}};
     j["cases"] = Json::array();
@@ -172,7 +181,7 @@ int run(const Options& o) {
   } else if (o.csv) {
     write_csv(std::cout, plan, results, header);
   } else {
-    print_table(model.where.file, plan, results);
+    print_table(model, plan, results);
     if (plan.dihedral && !interrupted) {
       if (n.found)
         fmt::print("  neutral spiral stability at {:.2f} deg of dihedral\n", n.dihedral / u::deg);
@@ -207,6 +216,7 @@ void add_sweep(CLI::App& app, Registry& r) {
                   "(keys as for --set); each case also gets its own neutral dihedral")
       ->excludes(dihedral);
   add_set_option(cmd, o->set);
+  add_aero_option(cmd, o->aero);
   add_altitude_option(cmd, o->altitude_ft);
   add_threads_option(cmd, o->threads);
   cmd->add_option("--shard", o->shard,

@@ -267,6 +267,35 @@ def test_planforms_reports_section_iv():
         assert x["ratio_kappa_exact"] == pytest.approx(x["kappa_exact"] / p[0]["kappa_exact"])
 
 
+# --aero on sweep and planforms: the cases fly the lattice (each case's trim and spiral are
+# those of trim/modes --aero at its dihedral), the default stays strip theory.
+def test_sweep_and_planforms_fly_the_lattice_with_aero():
+    lat = run_json("sweep", "--aero", "vortex-lattice", "--dihedral-deg", "0:8:4")
+    strip = run_json("sweep", "--dihedral-deg", "0:8:4")
+    assert lat["aerodynamics"] == "vortex-lattice" and strip["aerodynamics"] == "strip"
+    g0 = lat["neutral_dihedral_deg"]
+    assert 0 < g0 < 8 and abs(g0 - strip["neutral_dihedral_deg"]) > 0.5
+    for c in lat["cases"]:
+        assert c["ok"] and (c["spiral_per_s"] > 0) == (c["dihedral_deg"] < g0)
+        g = c["dihedral_deg"]
+        modes = run_json("modes", "--aero", "vortex-lattice", "--dihedral-deg", g)
+        assert c["trim"]["alpha_deg"] == pytest.approx(modes["trim"]["alpha_deg"], rel=1e-12)
+        assert c["spiral_per_s"] == pytest.approx(modes["modes"][-1]["real_per_s"], rel=1e-9)
+    assert "vortex-lattice aerodynamics" in run("sweep", "--aero", "lifting-line",
+                                                "--dihedral-deg", "4:4:1").stdout
+    p = run_json("planforms", "--aero", "vortex-lattice")["planforms"]
+    s = run_json("planforms")["planforms"]
+    assert [x["aerodynamics"] for x in p] == ["vortex-lattice"] * 3
+    assert [x["aerodynamics"] for x in s] == ["strip"] * 3
+    assert p[0]["gamma0_simulated_deg"] == pytest.approx(g0, abs=1e-3)
+    for a, b in zip(p, s):
+        assert a["planform"] == b["planform"] and a["kappa_exact"] == b["kappa_exact"]
+        assert 0 < a["gamma0_simulated_deg"] < b["gamma0_simulated_deg"]
+    for sub in ["sweep", "planforms"]:
+        bad = run(sub, "--aero", "panel", check=False)
+        assert bad.returncode == 2 and "--aero" in bad.stderr
+
+
 def test_converge_reproduces_table_a1_structure():
     c = run_json("converge")
     euler = [r for r in c["rows"] if r["integrator"] == "euler"]

@@ -296,6 +296,30 @@ def test_load_with_set_changes_numbers_as_the_cli_does():
         airplane.load(set={"mass.nobody.mass_lb": 1})
 
 
+def test_load_with_aero_flies_the_vortex_lattice_as_the_cli_does(model):
+    lattice = airplane.load(aero="vortex-lattice")
+    assert model.aerodynamics == "strip" and lattice.aerodynamics == "vortex-lattice"
+    assert airplane.load(aero="lifting-line").aerodynamics == "vortex-lattice"
+    assert airplane.load(aero="strip").trim().alpha_deg == model.trim().alpha_deg
+    # Every call flies the lattice: trim, modes and sweep equal the CLI's --aero.
+    d = lattice.trim().as_dict()
+    cli = cli_json("trim", "--aero", "vortex-lattice")
+    assert all(same(d[k], v) for k, v in cli.items() if k != "model")
+    assert d["alpha_deg"] != pytest.approx(model.trim().alpha_deg, abs=0.5)
+    spiral = lambda modes: next(x for x in modes if x["name"] == "spiral")["real_per_s"]
+    cli = cli_json("modes", "--aero", "vortex-lattice", "--dihedral-deg", 2)
+    assert spiral(lattice.modes(dihedral_deg=2)) == pytest.approx(spiral(cli["modes"]), rel=1e-9)
+    s = lattice.sweep([4.0], threads=1)
+    cli = cli_json("sweep", "--aero", "vortex-lattice", "--dihedral-deg", "4:4:1", "--threads", 1)
+    assert cli["aerodynamics"] == "vortex-lattice"
+    assert s["cases"][0]["spiral_per_s"] == pytest.approx(cli["cases"][0]["spiral_per_s"],
+                                                          rel=1e-9)
+    assert s["neutral_dihedral_deg"] == pytest.approx(cli["neutral_dihedral_deg"], rel=1e-9)
+    with pytest.raises(airplane.InputError, match="aero: expected strip, vortex-lattice or "
+                                                  "lifting-line, found 'panel'"):
+        airplane.load(aero="panel")
+
+
 def test_errors_map_to_value_and_runtime_errors(model, tmp_path):
     assert issubclass(airplane.InputError, ValueError)
     assert issubclass(airplane.RuntimeFailure, RuntimeError)
