@@ -46,6 +46,7 @@ add_library(airplane_lib
   src/rule.cpp
   src/simd.cpp
   src/spec.cpp
+  src/reproduction.cpp
   src/state.cpp
   src/study.cpp
   src/trim.cpp
@@ -94,6 +95,7 @@ add_library(airplane_report
   src/report/json.cpp
   src/report/paper.cpp
   src/report/plot.cpp
+  src/report/template.cpp
   src/report/sweep_csv.cpp
   src/report/three_view.cpp
 )
@@ -103,6 +105,16 @@ target_compile_options(airplane_report PRIVATE -Wall -Wextra -Wpedantic
                        $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-restrict>)
 set_target_properties(airplane_report PROPERTIES OUTPUT_NAME airplane-report EXPORT_NAME report
                                                  POSITION_INDEPENDENT_CODE ON)
+# The page templates (report/templates/) are data: installed to PREFIX/share/airplane/report
+# and found there at run time (src/report/template.cpp), and copied into the build tree's
+# share/airplane/report so that programs run from the build tree find them beside themselves.
+target_compile_definitions(airplane_report PRIVATE
+  AIRPLANE_INSTALL_DATADIR="${CMAKE_INSTALL_DATADIR}/airplane")
+file(GLOB _airplane_report_templates CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/report/templates/*)
+foreach(_template IN LISTS _airplane_report_templates)
+  get_filename_component(_name ${_template} NAME)
+  configure_file(${_template} ${PROJECT_BINARY_DIR}/share/airplane/report/${_name} COPYONLY)
+endforeach()
 
 # The 3-D view (airplane view, paper's view.html): the page's data as JSON and the page put
 # together from web/view/ and three.js. Apart from the engine: it renders results.
@@ -173,6 +185,7 @@ install(TARGETS airplane_lib airplane_report EXPORT airplaneTargets
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS airplane RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY models/ DESTINATION ${AIRPLANE_INSTALL_MODELSDIR})
+install(DIRECTORY report/templates/ DESTINATION ${CMAKE_INSTALL_DATADIR}/airplane/report)
 # The 3-D view's page files, and a copy of Debian's three.js r111 (libjs-three) beside them so
 # that the installed program needs nothing outside its prefix; the same layout in the build
 # tree (share/airplane/view beside the program), copied again whenever a file changes.

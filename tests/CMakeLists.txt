@@ -19,6 +19,7 @@ add_executable(airplane_tests
   unit/rule_test.cpp
   unit/study_test.cpp
   unit/svg_test.cpp
+  unit/template_test.cpp
   unit/text_file_test.cpp
   unit/trim_test.cpp
   unit/units_test.cpp

@@ -24,6 +24,7 @@
 #include "airplane/simd.hpp"
 #include "airplane/spec.hpp"
 #include "airplane/state.hpp"
+#include "airplane/reproduction.hpp"
 #include "airplane/study.hpp"
 #include "airplane/trim.hpp"
 #include "airplane/units.hpp"

@@ -282,3 +282,28 @@ def test_planforms_and_paper_apply_set_to_every_model(tmp_path):
     table = rows_of((out / "airframe.csv").read_text())
     htail = next(r for r in table if r["quantity"].startswith("horizontal tail area"))
     assert float(htail["model"]) == pytest.approx(36.0)
+
+
+def test_paper_prose_follows_the_model(tmp_path):
+    # Another planform with its wing moved: the trim leaves the note's, and the page's words
+    # must follow the numbers beside them, not the bundled model's.
+    out = tmp_path / "paper"
+    run("paper", "--out", out, "--model", "cessna150-triangular",
+        "--set", "surface.wing.root_ft[0]=-2.2")
+    html = (out / "index.html").read_text()
+    assert "<code>cessna150-triangular</code>" in html
+    trim = {r["quantity"]: r for r in rows_of((out / "trim.csv").read_text())}
+    alpha = float(trim["angle of attack α (body), deg"]["model"])
+    cas = float(trim["calibrated airspeed, kt"]["model"])
+    matches = abs(alpha + 1.9) < 0.05 and abs(cas - 83.0) < 0.5
+    assert ("calibrated airspeed match the note" in html) == matches
+    assert ("calibrated airspeed differ from the note" in html) == (not matches)
+    sweep = rows_of((out / "sweep.csv").read_text())
+    grows = float(sweep[0]["spiral eigenvalue, 1/s"]) > 0
+    assert ("the spiral to the" in html) == grows
+    rule = {r["quantity"]: r for r in rows_of((out / "rule.csv").read_text())}
+    simulated = float(rule["Γ0 simulated (spiral eigenvalue = 0), deg"]["ours"])
+    by_rule = float(rule["Γ0, rule with the model's κ, b, l_f, α_w, deg"]["ours"])
+    word = "below" if simulated <= by_rule else "above"
+    assert f"Why the simulated Γ0 is {word} the rule's" in html
+    assert "{{" not in html

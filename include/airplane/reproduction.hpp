@@ -1,0 +1,62 @@
+#pragma once
+/// @file reproduction.hpp
+/// The note's whole study of one model in one call, as plain results: the dihedral sweep of
+/// its Fig. 2-4, the neutral dihedral and the rule of thumb with the derivatives behind it,
+/// Section IV's planforms and the step-size study of Table A1. No files and no formatting:
+/// report/paper.hpp renders the result.
+
+#include <atomic>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "airplane/airframe.hpp"
+#include "airplane/rule.hpp"
+#include "airplane/study.hpp"
+#include "airplane/units.hpp"
+
+namespace airplane {
+
+struct ReproductionOptions {
+  double altitude = 5000.0 * units::ft;  ///< m, of every trim and start of every flight
+  int threads = 0;                       ///< 0: all cores
+  const std::atomic<bool>* cancel = nullptr;
+  /// Called with a short description before each stage (for progress display).
+  std::function<void(const std::string&)> progress;
+};
+
+/// Everything the note's reproduction computes for one model.
+struct NoteReproduction {
+  double altitude = 0.0;  ///< m
+  Airframe airframe;      ///< the model as given (its own dihedral)
+  /// The note's run at each dihedral of `dihedrals_deg` (0 ... 8 deg in 1 deg steps), in order.
+  std::vector<double> dihedrals_deg;
+  std::vector<CaseResult> sweep;
+  NeutralDihedral neutral;  ///< spiral eigenvalue = 0, searched in [0, 8] deg
+  SteadyTurnDihedral turn;  ///< the steady-turn criterion's roots
+  RuleReport rule;          ///< eq. (1) at the trim of Γ = 0
+  /// Lateral derivatives at the trim of Γ = 0: all surfaces, the wing's and the fin's; the
+  /// note's estimates of them.
+  LateralDerivatives all, wing, fin;
+  NoteDerivatives estimates;
+  /// dL_beta/dGamma of the wing, N m per rad^2: its L_beta at Γ = 1 deg, per degree (L_beta
+  /// is zero at Γ = 0).
+  double dihedral_effect = 0.0;
+  std::vector<PlanformResult> planforms;  ///< Section IV; the first is the reference
+  ConvergenceStudy convergence;           ///< Table A1, from the trim of Γ = 0 plus sideslip
+  double seconds = 0.0;                   ///< wall time of the whole computation
+
+  /// The cases at Γ = 0 and 8 deg (Fig. 2 and 3).
+  const CaseResult& flat() const { return sweep.front(); }
+  const CaseResult& eight() const { return sweep.back(); }
+};
+
+/// Runs the note's study of `source` with `overrides` (applied to every configuration and to
+/// every planform model), the planform study over `planform_files`. Throws InputError for a
+/// bad model or override, RuntimeFailure when a configuration cannot be trimmed or flown, or
+/// "cancelled" when *options.cancel becomes true.
+NoteReproduction reproduce_note(const ModelSource& source, const std::vector<Override>& overrides,
+                                const std::vector<std::string>& planform_files,
+                                const ReproductionOptions& options = {});
+
+}  // namespace airplane

@@ -1,0 +1,136 @@
+#include "airplane/report/template.hpp"
+
+#include <dlfcn.h>
+#include <fmt/format.h>
+
+#include <cstdint>
+#include <cstdlib>
+#include <vector>
+
+#include "airplane/error.hpp"
+#include "airplane/io/text_file.hpp"
+
+namespace airplane {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The folder data is installed into, relative to the prefix (CMake's CMAKE_INSTALL_DATADIR).
+#ifndef AIRPLANE_INSTALL_DATADIR
+#define AIRPLANE_INSTALL_DATADIR "share/airplane"
+#endif
+
+// The file this code was loaded from: the shared library, or the program it is linked into.
+fs::path own_binary() {
+  Dl_info info{};
+  if (dladdr(reinterpret_cast<void*>(&report_templates_dir), &info) && info.dli_fname) {
+    std::error_code ec;
+    fs::path p = fs::canonical(info.dli_fname, ec);
+    if (!ec) return p;
+  }
+  std::error_code ec;
+  return fs::canonical("/proc/self/exe", ec);
+}
+
+std::vector<fs::path> candidates() {
+  std::vector<fs::path> out;
+  if (const char* env = std::getenv("AIRPLANE_REPORT_TEMPLATES_DIR"); env && *env)
+    out.emplace_back(env);
+  const fs::path bin = own_binary();
+  if (!bin.empty()) {
+    out.push_back(bin.parent_path().parent_path() / AIRPLANE_INSTALL_DATADIR / "report");
+    out.push_back(bin.parent_path() / "share" / "airplane" / "report");
+  }
+  return out;
+}
+
+std::uint32_t line_of(const std::string& text, std::size_t pos) {
+  std::uint32_t line = 1;
+  for (std::size_t i = 0; i < pos && i < text.size(); ++i) line += text[i] == '\n';
+  return line;
+}
+
+struct Filler {
+  const std::string& text;
+  const TemplateValues& values;
+  const std::string& origin;
+
+  [[noreturn]] void fail(std::size_t pos, const std::string& message) const {
+    throw InputError(SourceLocation{origin, line_of(text, pos), 0}, message);
+  }
+
+  // The end of the markup opened at `open` ("{{"): the position just past its "}}".
+  std::size_t close_of(std::size_t open, const char* closer) const {
+    const std::size_t end = text.find(closer, open + 2);
+    if (end == std::string::npos) fail(open, fmt::format("unclosed '{}'", text.substr(open, 3)));
+    return end + std::string(closer).size();
+  }
+
+  // Fills text[from, to) into out.
+  void fill(std::size_t from, std::size_t to, std::string& out) const {
+    std::size_t i = from;
+    while (i < to) {
+      const std::size_t open = text.find("{{", i);
+      if (open == std::string::npos || open >= to) {
+        out.append(text, i, to - i);
+        return;
+      }
+      out.append(text, i, open - i);
+      const char kind = open + 2 < text.size() ? text[open + 2] : '\0';
+      if (kind == '!') {
+        i = close_of(open, "!}}");
+        continue;
+      }
+      const std::size_t end = close_of(open, "}}");
+      const bool block = kind == '?' || kind == '/';
+      const std::string name =
+          text.substr(open + (block ? 3 : 2), end - 2 - open - (block ? 3 : 2));
+      if (kind == '/') fail(open, fmt::format("'{{{{/{}}}}}' closes no block", name));
+      const auto v = values.find(name);
+      if (v == values.end())
+        fail(open, fmt::format("no value named '{}' (expected one of the names the program "
+                               "gives, found {{{{{}{}}}}})",
+                               name, block ? "?" : "", name));
+      if (!block) {
+        out += v->second;
+        i = end;
+        continue;
+      }
+      const std::string closer = "{{/" + name + "}}";
+      const std::size_t close = text.find(closer, end);
+      if (close == std::string::npos || close >= to)
+        fail(open, fmt::format("block '{}' is not closed by {}", name, closer));
+      if (!v->second.empty()) fill(end, close, out);
+      i = close + closer.size();
+    }
+  }
+};
+
+}  // namespace
+
+std::string fill_template(const std::string& text, const TemplateValues& values,
+                          const std::string& origin) {
+  std::string out;
+  out.reserve(text.size() * 2);
+  Filler{text, values, origin}.fill(0, text.size(), out);
+  return out;
+}
+
+fs::path report_templates_dir() {
+  std::string tried;
+  for (const fs::path& p : candidates()) {
+    std::error_code ec;
+    if (fs::is_regular_file(p / "index.html", ec)) return p;
+    tried += (tried.empty() ? "" : ", ") + p.string();
+  }
+  throw InputError(
+      fmt::format("cannot find the report's templates (looked in: {}); set "
+                  "AIRPLANE_REPORT_TEMPLATES_DIR to the folder that holds index.html",
+                  tried.empty() ? "nowhere" : tried));
+}
+
+std::string read_report_template(const std::string& name) {
+  return read_text_file(report_templates_dir() / name);
+}
+
+}  // namespace airplane
