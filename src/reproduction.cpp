@@ -37,6 +37,13 @@ NoteReproduction reproduce_note(const ModelSource& source, const std::vector<Ove
   for (const CaseResult& c : r.sweep)
     if (!c.ok) throw RuntimeFailure(fmt::format("dihedral {} deg: {}", c.value, c.error));
   const TrimResult& t0 = r.flat().trim;
+  const auto at_dihedral = [&](double deg) {
+    std::vector<Override> edits = overrides;
+    for (const Override& d : dihedral_overrides(source, deg)) edits.push_back(d);
+    return compile(source.spec(edits));
+  };
+  r.airframe_flat = at_dihedral(r.dihedrals_deg.front());
+  r.airframe_eight = at_dihedral(r.dihedrals_deg.back());
 
   stage("finding the neutral dihedral");
   r.neutral = neutral_dihedral(source, overrides, 0.0, 8.0, o.altitude);

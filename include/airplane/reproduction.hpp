@@ -29,6 +29,8 @@ struct ReproductionOptions {
 struct NoteReproduction {
   double altitude = 0.0;  ///< m
   Airframe airframe;      ///< the model as given (its own dihedral)
+  /// The model compiled with the dihedral of the sweep\'s first and last case (0 and 8 deg).
+  Airframe airframe_flat, airframe_eight;
   /// The note's run at each dihedral of `dihedrals_deg` (0 ... 8 deg in 1 deg steps), in order.
   std::vector<double> dihedrals_deg;
   std::vector<CaseResult> sweep;

@@ -17,6 +17,7 @@
 #include "airplane/report/plot.hpp"
 #include "airplane/report/template.hpp"
 #include "airplane/report/three_view.hpp"
+#include "airplane/report/view.hpp"
 #include "airplane/version.hpp"
 
 namespace airplane {
@@ -650,6 +651,9 @@ std::vector<fs::path> render_paper(const NoteReproduction& r, const PaperSource&
     page.adopt(part.files());
   }
   page.set_html("sections", sections);
+  // The 3-D view (docs/view.md): the note's run at Γ = 0, the spiral, and the modes at 0 and
+  // 8 deg.
+  page.file("view.html", view_page(note_view_scene(r.airframe_flat, r.airframe_eight, r.altitude)));
   page.file("index.html", page.render("index.html"));
   return page.files();
 }
