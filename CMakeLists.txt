@@ -46,17 +46,26 @@ add_library(airplane_lib
   src/rule.cpp
   src/simd.cpp
   src/spec.cpp
-  src/reproduction.cpp
   src/state.cpp
-  src/study.cpp
+  src/spec_edit.cpp
+  src/study/cases.cpp
+  src/study/convergence.cpp
+  src/study/neutral_dihedral.cpp
+  src/study/planforms.cpp
+  src/study/reproduction.cpp
   src/trim.cpp
+  src/vortex_lattice.cpp
   src/io/airfoil_file.cpp
   src/io/atomic_file.cpp
   src/io/csv.cpp
   src/io/initial_file.cpp
   src/io/model_file.cpp
+  src/io/overrides.cpp
+  src/io/ranges.cpp
   src/io/text_file.cpp
   src/io/toml_fields.cpp
+  src/io/toml_parse.cpp
+  src/io/units_table.cpp
 )
 add_library(airplane::airplane ALIAS airplane_lib)
 target_compile_features(airplane_lib PUBLIC cxx_std_20)

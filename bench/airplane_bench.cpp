@@ -19,8 +19,7 @@ using namespace airplane;
 // The bundled model, its wing cut into `wing_strips` strips a side (the masses spread evenly
 // over them), so that the panel count is 2 * wing_strips + 4.
 Airframe fine_strip_model(int wing_strips) {
-  const ModelSource s = ModelSource::read(resolve_model("cessna150"));
-  AirframeSpec spec = s.spec();
+  AirframeSpec spec = read_model(resolve_model("cessna150"));
   for (SurfaceSpec& w : spec.surfaces) {
     if (w.role != SurfaceRole::wing) continue;
     double total = 0.0;
@@ -32,7 +31,7 @@ Airframe fine_strip_model(int wing_strips) {
 }
 
 const Airframe& model() {
-  static const Airframe af = compile(ModelSource::read(resolve_model("cessna150")).spec());
+  static const Airframe af = compile(read_model(resolve_model("cessna150")));
   return af;
 }
 
@@ -76,6 +75,52 @@ void BM_Rk4Step(benchmark::State& st) {
 }
 BENCHMARK(BM_Rk4Step)->Arg(12)->Arg(120)->Arg(1200);
 
+// The bundled model with the vortex lattice, every surface's strips a side and chordwise
+// elements scaled so that the lattice has about `vortices` horseshoes: wing n strips a side
+// x m chordwise, tail and fin n/3 x m/2 (the counts are printed as counters): 52, 204, 840.
+Airframe lattice_model(int vortices) {
+  AirframeSpec spec = read_model(resolve_model("cessna150"));
+  spec.aerodynamics = AeroModel::vortex_lattice;
+  const int wing_strips = vortices <= 60 ? 4 : vortices <= 250 ? 12 : 24;
+  const int chordwise = vortices <= 60 ? 5 : vortices <= 250 ? 7 : 14;
+  for (SurfaceSpec& w : spec.surfaces) {
+    const bool wing = w.role == SurfaceRole::wing;
+    w.lattice_strips = wing ? wing_strips : std::max(2, wing_strips / 3);
+    w.lattice_chordwise = wing ? chordwise : std::max(2, chordwise / 2);
+  }
+  return compile(spec);
+}
+
+// The vortex lattice's wrench alone (airframe.aero), for about 50, 200 and 800 vortices.
+void BM_LatticeWrench(benchmark::State& st) {
+  const Airframe af = lattice_model(static_cast<int>(st.range(0)));
+  const State x = start(af);
+  const double rho = standard_density(altitude(x));
+  for (auto _ : st) benchmark::DoNotOptimize(aero_wrench(af, x.v_b, x.omega_b, rho));
+  st.counters["vortices"] = static_cast<double>(af.lattice->elements());
+  st.counters["strips"] = static_cast<double>(af.lattice->strips());
+}
+BENCHMARK(BM_LatticeWrench)->Arg(50)->Arg(200)->Arg(800);
+
+// One RK4 step of the note's airframe with the vortex lattice, about 50, 200 and 800 vortices.
+void BM_LatticeRk4Step(benchmark::State& st) {
+  const Airframe af = lattice_model(static_cast<int>(st.range(0)));
+  State x = start(af);
+  for (auto _ : st) {
+    x = step_rk4(af, x, 1e-9);
+    benchmark::DoNotOptimize(x);
+  }
+  st.counters["vortices"] = static_cast<double>(af.lattice->elements());
+}
+BENCHMARK(BM_LatticeRk4Step)->Arg(50)->Arg(200)->Arg(800);
+
+// Compiling the airframe with the lattice (influence matrix, its factors, the products).
+void BM_LatticeCompile(benchmark::State& st) {
+  const int n = static_cast<int>(st.range(0));
+  for (auto _ : st) benchmark::DoNotOptimize(lattice_model(n));
+}
+BENCHMARK(BM_LatticeCompile)->Arg(50)->Arg(200)->Arg(800)->Unit(benchmark::kMillisecond);
+
 // 100 s at dt = 0.01 s with RK4 (10,000 steps), no output.
 void BM_Flight100sRk4(benchmark::State& st) {
   const Airframe& af = model();
@@ -103,16 +148,50 @@ BENCHMARK(BM_TableA1Workload)->Unit(benchmark::kMillisecond);
 
 // The note's 9-case dihedral sweep (trim, linearise, fly 100 s each) on 1 and 2 threads.
 void BM_Sweep9(benchmark::State& st) {
-  const ModelSource s = ModelSource::read(resolve_model("cessna150"));
-  std::vector<std::vector<Override>> cases;
+  const AirframeSpec s = read_model(resolve_model("cessna150"));
+  std::vector<std::vector<SpecEdit>> cases;
   std::vector<double> values;
   for (int g = 0; g <= 8; ++g) {
-    cases.push_back(dihedral_overrides(s, g));
+    cases.push_back(dihedral_edits(s, g * units::deg, {"bench"}));
     values.push_back(g);
   }
   for (auto _ : st) benchmark::DoNotOptimize(run_cases(s, cases, values, StudyOptions{}, static_cast<int>(st.range(0))));
 }
 BENCHMARK(BM_Sweep9)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Reading and checking the bundled model file into a spec: what every evaluation of a
+// neutral-dihedral search cost when studies re-parsed the model's text for each configuration.
+void BM_ReadModel(benchmark::State& st) {
+  const auto path = resolve_model("cessna150");
+  for (auto _ : st) benchmark::DoNotOptimize(read_model(path));
+}
+BENCHMARK(BM_ReadModel)->Unit(benchmark::kMicrosecond);
+
+// One evaluation of a neutral-dihedral search: the spec copied with the wing's dihedral
+// edited, compiled, trimmed, linearised and its modes found; no parsing.
+void BM_NeutralDihedralEvaluation(benchmark::State& st) {
+  const AirframeSpec s = read_model(resolve_model("cessna150"));
+  double g = 6.0;
+  for (auto _ : st) {
+    benchmark::DoNotOptimize(spiral_at_dihedral(s, g * units::deg, 5000.0 * units::ft));
+    g = g == 6.0 ? 6.5 : 6.0;  // not the same configuration twice in a row
+  }
+}
+BENCHMARK(BM_NeutralDihedralEvaluation)->Unit(benchmark::kMicrosecond);
+
+// Its parts: the spec edited and compiled (trim and modes are BM_Trim's and the rest).
+void BM_EditAndCompile(benchmark::State& st) {
+  const AirframeSpec s = read_model(resolve_model("cessna150"));
+  for (auto _ : st)
+    benchmark::DoNotOptimize(compile(with_dihedral(s, 6.0 * units::deg, {"bench"})));
+}
+BENCHMARK(BM_EditAndCompile)->Unit(benchmark::kMicrosecond);
+
+void BM_Trim(benchmark::State& st) {
+  const Airframe& af = model();
+  for (auto _ : st) benchmark::DoNotOptimize(trim(af, 5000.0 * units::ft));
+}
+BENCHMARK(BM_Trim)->Unit(benchmark::kMicrosecond);
 
 // The machine's own ceiling for the sweep's speed-up: the same fixed amount of independent
 // arithmetic per thread (nothing shared, no memory traffic) on 1 and 2 threads. With two

@@ -43,25 +43,35 @@ std::string altitude_help();
 /// Adds --altitude-ft to a subcommand.
 void add_altitude_option(CLI::App* cmd, double& altitude_ft);
 
+/// Adds --threads N (0 ... 1024; 0, the default, uses all cores) to a subcommand.
+void add_threads_option(CLI::App* cmd, int& threads);
+
 /// Adds --set KEY=VALUE (repeatable) to a subcommand.
 void add_set_option(CLI::App* cmd, std::vector<std::string>& set);
 /// The --set values as overrides (origin "--set"). Throws InputError for a malformed one.
 std::vector<Override> set_overrides(const std::vector<std::string>& set);
+
+/// The model file (or bundled model) `model` read, with `overrides` resolved against it and
+/// applied. Throws InputError.
+AirframeSpec read_edited(const std::string& model, const std::vector<Override>& overrides);
 
 /// The options every model-based subcommand shares.
 struct ModelOptions {
   std::string model = default_model;
   std::optional<double> dihedral_deg;
   std::vector<std::string> set;  ///< --set KEY=VALUE
+  std::string aero;              ///< --aero NAME (empty: the model file's [model] aerodynamics)
   bool json = false;
 };
+/// Adds --aero NAME (the aerodynamics model) to a subcommand.
+void add_aero_option(CLI::App* cmd, std::string& aero);
+/// `spec` with the aerodynamics --aero names (unchanged when `aero` is empty).
+void apply_aero(AirframeSpec& spec, const std::string& aero);
 void add_model_options(CLI::App* cmd, ModelOptions& o, bool dihedral = true);
 
 /// A model read from its file, with the command line's overrides applied and compiled.
 struct LoadedModel {
-  ModelSource source;
-  std::vector<Override> overrides;
-  AirframeSpec spec;
+  AirframeSpec spec;  ///< with --set and --dihedral-deg applied
   Airframe airframe;
 };
 LoadedModel load(const ModelOptions& o);

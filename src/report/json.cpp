@@ -191,7 +191,7 @@ Json to_json(const CaseResult& c, const std::string& value_key) {
   j["flight"] = to_string(c.flight.reason);
   if (!c.flight.ok()) j["flight_message"] = c.flight.message;
   if (c.neutral.evaluations > 0) {
-    j["neutral_dihedral_deg"] = c.neutral.dihedral_deg;
+    j["neutral_dihedral_deg"] = c.neutral.dihedral / u::deg;
     if (!c.neutral.found) j["neutral_dihedral_note"] = c.neutral.message;
   }
   j["trim"] = to_json(c.trim);
@@ -252,8 +252,8 @@ Json to_json(const PlanformResult& p, const PlanformResult& reference) {
           {"kappa_model", p.kappa_model},
           {"gamma0_rule_deg", p.gamma0_rule / u::deg},
           {"gamma0_rule_model_kappa_deg", p.gamma0_rule_model / u::deg},
-          {"gamma0_simulated_deg", p.neutral.dihedral_deg},
-          {"ratio_simulated", p.neutral.dihedral_deg / reference.neutral.dihedral_deg},
+          {"gamma0_simulated_deg", p.neutral.dihedral / u::deg},
+          {"ratio_simulated", p.neutral.dihedral / reference.neutral.dihedral},
           {"ratio_kappa_exact", p.kappa_exact / reference.kappa_exact},
           {"ratio_kappa_model", p.kappa_model / reference.kappa_model}};
 }

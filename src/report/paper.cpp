@@ -13,6 +13,8 @@
 #include "airplane/error.hpp"
 #include "airplane/io/atomic_file.hpp"
 #include "airplane/io/csv.hpp"
+#include "airplane/io/model_file.hpp"
+#include "airplane/io/overrides.hpp"
 #include "airplane/report/json.hpp"
 #include "airplane/report/plot.hpp"
 #include "airplane/report/template.hpp"
@@ -338,7 +340,7 @@ void sweep_section(Page& page, const NoteReproduction& r) {
   for (const CaseResult& c : sweep) cases.push_back(to_json(c, "dihedral_deg"));
   page.file(
       "sweep-full.json",
-      dump({{"cases", std::move(cases)}, {"neutral_dihedral_deg", r.neutral.dihedral_deg}}) + "\n");
+      dump({{"cases", std::move(cases)}, {"neutral_dihedral_deg", r.neutral.dihedral / u::deg}}) + "\n");
 
   PlotSpec p;
   p.title = "Fig. 4  Effect of dihedral on spiral stability: yaw rate";
@@ -367,7 +369,7 @@ void sweep_section(Page& page, const NoteReproduction& r) {
   }
   page.set_html("neutral_text",
                 r.neutral.found
-                    ? fmt::format("crosses zero at <b>{:.2f}°</b>", r.neutral.dihedral_deg)
+                    ? fmt::format("crosses zero at <b>{:.2f}°</b>", r.neutral.dihedral / u::deg)
                     : "does not cross zero (" + html_escape(r.neutral.message) + ")");
   page.set("crossing", crossing);
   page.set("worst_fit_percent", fmt::format("{:.1f}", 100 * worst_fit));
@@ -375,7 +377,7 @@ void sweep_section(Page& page, const NoteReproduction& r) {
 
 void rule_section(Page& page, const NoteReproduction& r) {
   const RuleReport& rule = r.rule;
-  const double neutral = r.neutral.dihedral_deg;
+  const double neutral = r.neutral.dihedral / u::deg;
   Table t{"rule", "Rule of thumb, eq. (1): κ (eq. 24) and Γ0", {"quantity", "note", "ours"}, {}};
   t.rows = {{"κ rectangular", std::string("3/4 ≈ 0.67 printed (2/3)"), rule.kappa_rectangular},
             {"κ elliptic", std::string("3π/16 ≈ 0.59"), rule.kappa_elliptic},
@@ -426,7 +428,7 @@ void rule_section(Page& page, const NoteReproduction& r) {
 
 void derivatives_section(Page& page, const NoteReproduction& r) {
   const RuleReport& rule = r.rule;
-  const double neutral = r.neutral.dihedral_deg;
+  const double neutral = r.neutral.dihedral / u::deg;
   Table chain{
       "gamma0-chain", "From the rule to the simulation: Γ0 step by step", {"step", "Γ0, deg"}, {}};
   chain.rows = {
@@ -434,8 +436,8 @@ void derivatives_section(Page& page, const NoteReproduction& r) {
       {"with the note's span b = 33.3 ft", rule.gamma0_eq17_note_span / u::deg},
       {"with the κ of the model's " + wing_strips(r.airframe) + " and its trim",
        rule.model.gamma0 / u::deg},
-      {"the model's own derivatives, turn flown body-level (θ = 0)", r.turn.level.dihedral_deg},
-      {"… in the glide's attitude θ (steady-turn criterion)", r.turn.with_attitude.dihedral_deg},
+      {"the model's own derivatives, turn flown body-level (θ = 0)", r.turn.level.dihedral / u::deg},
+      {"… in the glide's attitude θ (steady-turn criterion)", r.turn.with_attitude.dihedral / u::deg},
       {"simulation: spiral eigenvalue = 0", neutral}};
   page.table(chain, 4);
 
@@ -470,12 +472,12 @@ void derivatives_section(Page& page, const NoteReproduction& r) {
            t0.alpha < 0 ? "at the body's negative angle of attack a yaw rate raises the angle of "
                           "attack of the faster wing as well as its speed (eq. 5 keeps c_l fixed)"
                         : "");
-  page.set("turn_level_deg", fmt::format("{:.2f}", r.turn.level.dihedral_deg));
+  page.set("turn_level_deg", fmt::format("{:.2f}", r.turn.level.dihedral / u::deg));
   page.set("attitude_effect",
-           r.turn.with_attitude.dihedral_deg <= r.turn.level.dihedral_deg ? "lowers" : "raises");
+           r.turn.with_attitude.dihedral / u::deg <= r.turn.level.dihedral / u::deg ? "lowers" : "raises");
   page.set("nose", t0.theta < 0 ? "nose-down" : "nose-up");
   page.set("theta_deg", fmt::format("{:.2f}", t0.theta / u::deg));
-  page.set("turn_attitude_deg", fmt::format("{:.2f}", r.turn.with_attitude.dihedral_deg));
+  page.set("turn_attitude_deg", fmt::format("{:.2f}", r.turn.with_attitude.dihedral / u::deg));
   page.set("neutral_deg", fmt::format("{:.2f}", neutral));
 }
 
@@ -488,8 +490,8 @@ void planform_section(Page& page, const NoteReproduction& r) {
           {}};
   for (const PlanformResult& p : planforms)
     t.rows.push_back({p.model, std::string(to_string(p.planform)), p.kappa_exact, p.kappa_model,
-                      p.gamma0_rule / u::deg, p.gamma0_rule_model / u::deg, p.neutral.dihedral_deg,
-                      p.neutral.dihedral_deg / planforms.front().neutral.dihedral_deg,
+                      p.gamma0_rule / u::deg, p.gamma0_rule_model / u::deg, p.neutral.dihedral / u::deg,
+                      (p.neutral.dihedral / u::deg) / (planforms.front().neutral.dihedral / u::deg),
                       p.kappa_exact / planforms.front().kappa_exact});
   page.table(t, 4);
 
@@ -501,7 +503,7 @@ void planform_section(Page& page, const NoteReproduction& r) {
   PlotSeries rl{"rule of thumb, eq. (1)", {}, {}, 1, true, true, Marker::square, 1.5};
   for (const PlanformResult& pl : planforms) {
     sim.x.push_back(pl.kappa_model);
-    sim.y.push_back(pl.neutral.dihedral_deg);
+    sim.y.push_back(pl.neutral.dihedral / u::deg);
     rl.x.push_back(pl.kappa_model);
     rl.y.push_back(pl.gamma0_rule_model / u::deg);
   }
@@ -511,7 +513,7 @@ void planform_section(Page& page, const NoteReproduction& r) {
   double worst = 0.0;
   for (const PlanformResult& pl : planforms)
     worst = std::max(worst,
-                     std::abs((pl.neutral.dihedral_deg / planforms.front().neutral.dihedral_deg) /
+                     std::abs(((pl.neutral.dihedral / u::deg) / (planforms.front().neutral.dihedral / u::deg)) /
                                   (pl.kappa_exact / planforms.front().kappa_exact) -
                               1));
   page.set("reference_planform",
@@ -667,27 +669,34 @@ PaperResult write_paper(const PaperOptions& o) {
   report_templates_dir();
 
   const std::string model_file = o.model.empty() ? resolve_model(default_model).string() : o.model;
-  const ModelSource source = ModelSource::read(model_file);
+  const AirframeSpec file_spec = read_model(model_file);
+  const AirframeSpec spec = edited(file_spec, resolve_overrides(file_spec, o.overrides));
   std::vector<std::string> planform_files = o.planform_models;
   if (planform_files.empty())
     for (const char* m : {"cessna150", "cessna150-elliptic", "cessna150-triangular"})
       planform_files.push_back(resolve_model(m).string());
+  // --set applies to every planform model, resolved against each.
+  std::vector<AirframeSpec> planforms;
+  for (const std::string& f : planform_files) {
+    const AirframeSpec s = read_model(f);
+    planforms.push_back(edited(s, resolve_overrides(s, o.overrides)));
+  }
 
   ReproductionOptions ro;
   ro.altitude = o.altitude;
   ro.threads = o.threads;
   ro.cancel = o.cancel;
   ro.progress = o.progress;
-  const NoteReproduction r = reproduce_note(source, o.overrides, planform_files, ro);
+  const NoteReproduction r = reproduce_note(spec, planforms, ro);
 
   if (o.progress) o.progress("writing tables and figures");
   PaperSource ps;
   ps.model_file = fs::path(model_file).filename().string();
-  ps.model_description = source.spec(o.overrides).description;
+  ps.model_description = spec.description;
   ps.overrides = o.overrides;
   PaperResult result;
   result.files = render_paper(r, ps, o.out_dir);
-  result.neutral_dihedral_deg = r.neutral.dihedral_deg;
+  result.neutral_dihedral_deg = r.neutral.dihedral / u::deg;
   result.rule_gamma0_deg = r.rule.model.gamma0 / u::deg;
   return result;
 }

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "airplane/io/model_file.hpp"
-#include "airplane/reproduction.hpp"
+#include "airplane/study/reproduction.hpp"
 #include "airplane/units.hpp"
 
 namespace airplane {

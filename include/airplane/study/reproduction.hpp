@@ -12,7 +12,11 @@
 
 #include "airplane/airframe.hpp"
 #include "airplane/rule.hpp"
-#include "airplane/study.hpp"
+#include "airplane/spec.hpp"
+#include "airplane/study/cases.hpp"
+#include "airplane/study/convergence.hpp"
+#include "airplane/study/neutral_dihedral.hpp"
+#include "airplane/study/planforms.hpp"
 #include "airplane/units.hpp"
 
 namespace airplane {
@@ -53,12 +57,12 @@ struct NoteReproduction {
   const CaseResult& eight() const { return sweep.back(); }
 };
 
-/// Runs the note's study of `source` with `overrides` (applied to every configuration and to
-/// every planform model), the planform study over `planform_files`. Throws InputError for a
-/// bad model or override, RuntimeFailure when a configuration cannot be trimmed or flown, or
-/// "cancelled" when *options.cancel becomes true.
-NoteReproduction reproduce_note(const ModelSource& source, const std::vector<Override>& overrides,
-                                const std::vector<std::string>& planform_files,
+/// Runs the note's study of `spec` (every configuration is `spec` with its wing dihedral set)
+/// and the planform study over `planforms` (the first is the reference). Throws InputError
+/// for a spec without a wing, RuntimeFailure when a configuration cannot be trimmed or flown,
+/// or "cancelled" when *options.cancel becomes true.
+NoteReproduction reproduce_note(const AirframeSpec& spec,
+                                const std::vector<AirframeSpec>& planforms,
                                 const ReproductionOptions& options = {});
 
 }  // namespace airplane
