@@ -4,13 +4,20 @@ project(airplane VERSION 0.1.0 LANGUAGES CXX
 
 include(GNUInstallDirs)
 
-option(AIRPLANE_BUILD_TESTS "Build the tests" ON)
-option(AIRPLANE_BUILD_BENCHMARKS "Build the benchmarks (needs Google Benchmark)" ON)
+# The tests, benchmarks and Python module are built by default only when airplane is the top
+# project; a parent project that adds it with add_subdirectory or FetchContent gets the
+# library and the program alone, unless it asks.
+option(AIRPLANE_BUILD_TESTS "Build the tests" ${PROJECT_IS_TOP_LEVEL})
+option(AIRPLANE_BUILD_BENCHMARKS "Build the benchmarks (skipped without Google Benchmark)"
+       ${PROJECT_IS_TOP_LEVEL})
+option(AIRPLANE_BUILD_PYTHON "Build the Python module (needs pybind11 and Python 3 headers)"
+       ${PROJECT_IS_TOP_LEVEL})
 option(AIRPLANE_FUZZ "Build the libFuzzer targets of tests/fuzz/ (clang; scripts/fuzz.sh)" OFF)
+option(AIRPLANE_WERROR "Treat compiler warnings as errors in airplane's own targets" OFF)
 
 # Debian's own interpreter has the python3-* packages the tests use; prefer it to any other
-# python3 that comes first on PATH, unless one is named.
-if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+# python3 that comes first on PATH, unless one is named (or a parent project chooses).
+if(PROJECT_IS_TOP_LEVEL AND NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
   set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python 3 interpreter")
 endif()
 
@@ -27,6 +34,25 @@ find_package(nlohmann_json 3.10 REQUIRED)
 
 configure_file(include/airplane/version.hpp.in
                ${PROJECT_BINARY_DIR}/include/airplane/version.hpp @ONLY)
+
+# The warnings of every target of airplane's own (library, program, Python module, tests,
+# benchmarks), linked privately; with AIRPLANE_WERROR they are errors.
+# -Wno-restrict: GCC 12 warns falsely on std::string concatenation (GCC bug 105651).
+add_library(airplane_warnings INTERFACE)
+target_compile_options(airplane_warnings INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+  $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-restrict>
+  $<$<BOOL:${AIRPLANE_WERROR}>:-Werror>)
+add_library(airplane::warnings ALIAS airplane_warnings)
+
+# The build tree as an installed prefix would look to the code that finds its data next to
+# the program (src/bundled_models.cpp, src/view/view.cpp): BUILD/share/airplane/models and
+# .../view are links to the source folders, so that no source path is compiled in.
+file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_DATADIR}/airplane)
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/models
+     ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_DATADIR}/airplane/models SYMBOLIC)
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/web/view
+     ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_DATADIR}/airplane/view SYMBOLIC)
 
 # The library target is airplane_lib, seen from outside as airplane::airplane (libairplane);
 # the name `airplane` belongs to the command-line program.
@@ -67,7 +93,9 @@ target_include_directories(airplane_lib PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(airplane_lib PUBLIC Eigen3::Eigen fmt::fmt Threads::Threads PRIVATE ${CMAKE_DL_LIBS})
+# fmt is private: no public header includes it (a static libairplane still links it).
+target_link_libraries(airplane_lib PUBLIC Eigen3::Eigen Threads::Threads
+                      PRIVATE fmt::fmt ${CMAKE_DL_LIBS} $<BUILD_INTERFACE:airplane_warnings>)
 if(AIRPLANE_FUZZ)
   # The TOML parser compiled into the library from its headers, so that the fuzzer's
   # instrumentation and sanitizers cover it too.
@@ -78,16 +106,11 @@ else()
   target_link_libraries(airplane_lib PRIVATE tomlplusplus::tomlplusplus)
 endif()
 target_compile_definitions(airplane_lib PRIVATE
-  AIRPLANE_SOURCE_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
   AIRPLANE_INSTALL_DATADIR="${CMAKE_INSTALL_DATADIR}/airplane")
-# -Wno-restrict: GCC 12 warns falsely on std::string concatenation (GCC bug 105651).
 # -fno-math-errno, -fno-trapping-math: the library never reads errno or floating-point
 # exception flags; without them the compiler may neither inline sqrt nor turn the selects
 # of the panel loop into vector blends. Neither changes a single result (unlike -ffast-math).
-# -fopenmp-simd: honours `#pragma omp simd` (no OpenMP runtime), used for one reduction.
-target_compile_options(airplane_lib PRIVATE -Wall -Wextra -Wpedantic
-                       -fno-math-errno -fno-trapping-math -fopenmp-simd
-                       $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-restrict>)
+target_compile_options(airplane_lib PRIVATE -fno-math-errno -fno-trapping-math)
 set_target_properties(airplane_lib PROPERTIES OUTPUT_NAME airplane EXPORT_NAME airplane
                                               POSITION_INDEPENDENT_CODE ON)
 
@@ -95,11 +118,9 @@ set_target_properties(airplane_lib PROPERTIES OUTPUT_NAME airplane EXPORT_NAME a
 # together from web/view/ and three.js. Apart from the engine: it renders results.
 add_library(airplane_view STATIC src/view/view.cpp)
 target_link_libraries(airplane_view PUBLIC airplane::airplane nlohmann_json::nlohmann_json
-                      PRIVATE fmt::fmt ${CMAKE_DL_LIBS})
+                      PRIVATE fmt::fmt ${CMAKE_DL_LIBS} airplane_warnings)
 target_compile_definitions(airplane_view PRIVATE
-  AIRPLANE_SOURCE_VIEW_DIR="${PROJECT_SOURCE_DIR}/web/view"
   AIRPLANE_INSTALL_DATADIR="${CMAKE_INSTALL_DATADIR}/airplane")
-target_compile_options(airplane_view PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion)
 set_target_properties(airplane_view PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_executable(airplane
@@ -119,8 +140,8 @@ add_executable(airplane
   apps/airplane/cmd_view.cpp
   apps/airplane/interrupt.cpp
 )
-target_link_libraries(airplane PRIVATE airplane::airplane airplane_view CLI11::CLI11)
-target_compile_options(airplane PRIVATE -Wall -Wextra -Wpedantic)
+target_link_libraries(airplane PRIVATE airplane::airplane airplane_view CLI11::CLI11 fmt::fmt
+                                       airplane_warnings)
 
 if(AIRPLANE_FUZZ)
   add_subdirectory(tests/fuzz)
@@ -189,7 +210,7 @@ install(FILES ${PROJECT_BINARY_DIR}/airplaneConfig.cmake
               ${PROJECT_BINARY_DIR}/airplaneConfigVersion.cmake
         DESTINATION ${AIRPLANE_INSTALL_CMAKEDIR})
 
-# pkg-config: a static libairplane needs toml++ and libdl on every link line.
+# pkg-config: a static libairplane needs fmt, toml++ and libdl on every link line.
 file(RELATIVE_PATH AIRPLANE_PC_PREFIX_FROM_PCFILEDIR
      ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}/pkgconfig ${CMAKE_INSTALL_PREFIX})
 string(REGEX REPLACE "/$" "" AIRPLANE_PC_PREFIX_FROM_PCFILEDIR "${AIRPLANE_PC_PREFIX_FROM_PCFILEDIR}")
@@ -198,13 +219,13 @@ if(CMAKE_DL_LIBS)
   set(_airplane_dl "-l${CMAKE_DL_LIBS}")
 endif()
 if(AIRPLANE_STATIC)
-  set(AIRPLANE_PC_REQUIRES_TOML ", tomlplusplus >= 3.3")
+  set(AIRPLANE_PC_REQUIRES_TOML ", fmt >= 9, tomlplusplus >= 3.3")
   set(AIRPLANE_PC_REQUIRES_PRIVATE_TOML "")
   set(AIRPLANE_PC_LIBS_DL "${_airplane_dl}")
   set(AIRPLANE_PC_LIBS_PRIVATE_DL "")
 else()
   set(AIRPLANE_PC_REQUIRES_TOML "")
-  set(AIRPLANE_PC_REQUIRES_PRIVATE_TOML "tomlplusplus >= 3.3")
+  set(AIRPLANE_PC_REQUIRES_PRIVATE_TOML "fmt >= 9, tomlplusplus >= 3.3")
   set(AIRPLANE_PC_LIBS_DL "")
   set(AIRPLANE_PC_LIBS_PRIVATE_DL "${_airplane_dl}")
 endif()
@@ -215,7 +236,6 @@ install(FILES ${PROJECT_BINARY_DIR}/airplane.pc DESTINATION ${CMAKE_INSTALL_LIBD
 # Built into BUILD/python/ (import it with PYTHONPATH=BUILD/python) and installed into
 # AIRPLANE_PYTHON_INSTALL_DIR; skipped, with a message, when pybind11 or Python's headers are
 # missing.
-option(AIRPLANE_BUILD_PYTHON "Build the Python module (needs pybind11 and Python 3 headers)" ON)
 if(AIRPLANE_BUILD_PYTHON)
   add_subdirectory(python)
 endif()

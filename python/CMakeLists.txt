@@ -38,8 +38,8 @@ endif()
 set_target_properties(airplane_python PROPERTIES
   OUTPUT_NAME airplane
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
-target_link_libraries(airplane_python PRIVATE airplane::airplane ${CMAKE_DL_LIBS})
-target_compile_options(airplane_python PRIVATE -Wall -Wextra -Wpedantic)
+target_link_libraries(airplane_python PRIVATE airplane::airplane fmt::fmt ${CMAKE_DL_LIBS}
+                                              airplane_warnings)
 
 # The installed module finds the installed models by this path relative to its own folder.
 if(IS_ABSOLUTE "${AIRPLANE_PYTHON_INSTALL_DIR}")

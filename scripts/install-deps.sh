@@ -8,6 +8,8 @@ packages=(
   libeigen3-dev libtomlplusplus-dev libcli11-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-pytest
+  # scripts/format.sh (the formatting check of .ci/run).
+  clang-format-14
   # The Python module: pybind11 does not pull in Python's headers, so python3-dev is named too.
   pybind11-dev python3-dev python3-numpy
   nlohmann-json3-dev

@@ -26,14 +26,19 @@ fs::path own_binary() {
   return fs::canonical("/proc/self/exe", ec);
 }
 
+// $AIRPLANE_MODELS_DIR; then DATADIR/models (share/airplane/models) in the binary's folder
+// and the two above it, nearest first: an installed PREFIX/bin/airplane or
+// PREFIX/lib/libairplane finds PREFIX/share/airplane/models; in the build tree BUILD/airplane,
+// BUILD/tests/airplane_tests and BUILD/tests/fuzz/... find BUILD/share/airplane/models, which
+// CMake links to the source tree's models/.
 std::vector<fs::path> candidates() {
   std::vector<fs::path> out;
   if (const char* env = std::getenv("AIRPLANE_MODELS_DIR"); env && *env) out.emplace_back(env);
-  const fs::path bin = own_binary();
-  if (!bin.empty()) out.push_back(bin.parent_path().parent_path() / AIRPLANE_INSTALL_DATADIR / "models");
-#ifdef AIRPLANE_SOURCE_MODELS_DIR
-  out.emplace_back(AIRPLANE_SOURCE_MODELS_DIR);
-#endif
+  fs::path dir = own_binary().parent_path();
+  for (int up = 0; up < 3 && !dir.empty(); ++up, dir = dir.parent_path()) {
+    out.push_back(dir / AIRPLANE_INSTALL_DATADIR / "models");
+    if (dir == dir.root_path()) break;
+  }
   return out;
 }
 

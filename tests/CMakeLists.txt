@@ -33,14 +33,15 @@ add_executable(airplane_tests
 )
 # ${PROJECT_SOURCE_DIR}/src: the library's private headers (the aerodynamics' panel arrays).
 target_include_directories(airplane_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(airplane_tests PRIVATE airplane::airplane airplane_view GTest::gtest_main
-                      GTest::gmock)
+target_link_libraries(airplane_tests PRIVATE airplane::airplane airplane_view fmt::fmt
+                      GTest::gtest_main GTest::gmock airplane_warnings)
 gtest_discover_tests(airplane_tests DISCOVERY_TIMEOUT 60)
 
 # Counts heap allocations with a replaced global operator new, so it is a program of its own.
 add_executable(airplane_allocation_tests property/allocation_test.cpp)
 target_include_directories(airplane_allocation_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(airplane_allocation_tests PRIVATE airplane::airplane GTest::gtest_main)
+target_link_libraries(airplane_allocation_tests PRIVATE airplane::airplane GTest::gtest_main
+                      airplane_warnings)
 gtest_discover_tests(airplane_allocation_tests DISCOVERY_TIMEOUT 60)
 
 # The bundled airfoil table is exactly what its documented generator writes.
@@ -50,9 +51,11 @@ add_test(NAME airfoil_table_is_generated
 
 # The command line, end to end (pytest).
 add_test(NAME cli
-         COMMAND ${Python3_EXECUTABLE} -m pytest -q ${CMAKE_CURRENT_SOURCE_DIR}/cli
+         COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/cli
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-set_tests_properties(cli PROPERTIES ENVIRONMENT "AIRPLANE_BIN=$<TARGET_FILE:airplane>")
+# -p no:cacheprovider and PYTHONDONTWRITEBYTECODE: pytest writes nothing into the source tree.
+set_tests_properties(cli PROPERTIES
+                     ENVIRONMENT "AIRPLANE_BIN=$<TARGET_FILE:airplane>;PYTHONDONTWRITEBYTECODE=1")
 
 # The 3-D view: the page's data against the command line's output, and the page opened in
 # headless Chromium (skipped, saying so, when no Chromium is installed).
@@ -65,7 +68,7 @@ add_test(NAME view_browser
                  ${CMAKE_CURRENT_SOURCE_DIR}/view
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(view_data view_browser PROPERTIES
-                     ENVIRONMENT "AIRPLANE_BIN=$<TARGET_FILE:airplane>")
+                     ENVIRONMENT "AIRPLANE_BIN=$<TARGET_FILE:airplane>;PYTHONDONTWRITEBYTECODE=1")
 set_tests_properties(view_browser PROPERTIES SKIP_REGULAR_EXPRESSION "no headless Chromium")
 # Its script, linted with Debian's eslint (web/view/.eslintrc.json) where eslint is installed.
 # NODE_PATH: Debian's node modules, for a node that does not search /usr/share/nodejs itself.

@@ -9,9 +9,11 @@
 
 namespace airplane {
 
-/// The folder of the bundled models. Searched in order: $AIRPLANE_MODELS_DIR; the installed
-/// data folder next to the library or program (PREFIX/share/airplane/models); the source
-/// tree's models/ folder (for use from a build tree). Throws InputError if none exists.
+/// The folder of the bundled models. Searched in order: $AIRPLANE_MODELS_DIR; then
+/// share/airplane/models in the folder of the library or program and the two above it
+/// (PREFIX/share/airplane/models for PREFIX/bin/airplane or PREFIX/lib/libairplane; in the
+/// build tree BUILD/share/airplane/models, a link to the source tree's models/). No path of
+/// the source tree is compiled in. Throws InputError if none exists.
 std::filesystem::path bundled_models_dir();
 
 /// Names of the bundled models (file stems), sorted.

@@ -338,12 +338,13 @@ json view_json(const ViewScene& scene) {
 fs::path view_files_dir() {
   std::vector<fs::path> candidates;
   if (const char* env = std::getenv("AIRPLANE_VIEW_DIR"); env && *env) candidates.emplace_back(env);
+  // Installed: PREFIX/share/airplane/view beside PREFIX/bin; the build tree:
+  // BUILD/share/airplane/view (a link to web/view, made by CMake) beside BUILD/airplane.
   const fs::path bin = own_binary();
-  if (!bin.empty())
+  if (!bin.empty()) {
     candidates.push_back(bin.parent_path().parent_path() / AIRPLANE_INSTALL_DATADIR / "view");
-#ifdef AIRPLANE_SOURCE_VIEW_DIR
-  candidates.emplace_back(AIRPLANE_SOURCE_VIEW_DIR);
-#endif
+    candidates.push_back(bin.parent_path() / AIRPLANE_INSTALL_DATADIR / "view");
+  }
   std::string tried;
   for (const fs::path& p : candidates) {
     std::error_code ec;

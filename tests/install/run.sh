@@ -52,6 +52,21 @@ done
 compgen -G "$prefix/$libdir/libairplane.*" >/dev/null || fail "not installed: $libdir/libairplane.*"
 [[ ! -e $prefix/include/airplane/version.hpp.in ]] || fail "the template version.hpp.in is installed"
 
+# No path of the source tree in the installed binaries' data (debug information aside: a
+# sanitized build's diagnostics name their source files, so that build is not checked).
+root=$(cd "$here/../.." && pwd -P)
+if [[ $cxxflags == *-fsanitize* ]]; then
+  step "source paths in the installed binaries: not checked in a sanitized build"
+else
+  step "no path of the source tree ($root) in the installed library, program or module"
+  for f in "$prefix/$libdir"/libairplane.* "$prefix/$bindir/airplane" \
+    ${pydir:+"$prefix/$pydir"/airplane*.so}; do
+    [[ -f $f && ! -L $f ]] || continue
+    strip --strip-debug -o "$tmp/stripped" "$f"
+    ! grep -qaF "$root" "$tmp/stripped" || fail "$f holds the source path $root"
+  done
+fi
+
 # From here on nothing may come from the source or build tree by accident.
 unset AIRPLANE_MODELS_DIR
 mkdir "$tmp/elsewhere"
