@@ -1,7 +1,7 @@
 // The benchmark suite (docs/performance.md). Run:
-//   build/release/bench/airplane_bench --benchmark_repetitions=10 \
-//       --benchmark_report_aggregates_only=true
-// Figures are medians of the repetitions.
+//   build/release/bench/airplane_bench --benchmark_repetitions=10
+//       --benchmark_report_aggregates_only=true   (one command line)
+// Figures are medians of the repetitions. AIRPLANE_SIMD chooses the kernels' build.
 
 #include <thread>
 #include <vector>

@@ -1,9 +1,9 @@
 #include "airplane/simd.hpp"
 
+#include <fmt/format.h>
+
 #include <cstdlib>
 #include <string>
-
-#include <fmt/format.h>
 
 #include "airplane/error.hpp"
 #include "simd_targets.hpp"
@@ -12,9 +12,12 @@ namespace airplane {
 
 const char* to_string(SimdVariant v) {
   switch (v) {
-    case SimdVariant::baseline: return "baseline";
-    case SimdVariant::avx2: return "avx2";
-    case SimdVariant::avx512: return "avx512";
+    case SimdVariant::baseline:
+      return "baseline";
+    case SimdVariant::avx2:
+      return "avx2";
+    case SimdVariant::avx512:
+      return "avx512";
   }
   return "baseline";
 }
@@ -51,9 +54,10 @@ SimdVariant variant_from_environment() {
   bool runs = false;
   for (SimdVariant s : supported) runs = runs || (v && s == *v);
   if (!runs)
-    throw InputError(fmt::format("AIRPLANE_SIMD: expected one of the variants this processor "
-                                 "runs ({}), found '{}'",
-                                 names_of(supported), env));
+    throw InputError(
+        fmt::format("AIRPLANE_SIMD: expected one of the variants this processor "
+                    "runs ({}), found '{}'",
+                    names_of(supported), env));
   return *v;
 }
 

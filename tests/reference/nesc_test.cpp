@@ -5,10 +5,9 @@
 // Only the cases that need no rotating, ellipsoidal earth are taken: the rotation of a
 // torque-free body is the same over any earth.
 
-#include "airplane/integrate.hpp"
-
 #include <fmt/format.h>
 
+#include "airplane/integrate.hpp"
 #include "support/test_support.hpp"
 
 namespace airplane::test {
@@ -34,9 +33,10 @@ Airframe brick() {
   int n = 0;
   for (const Vec3& r : {Vec3(x0, 0, 0), Vec3(-x0, 0, 0), Vec3(0, y0, 0), Vec3(0, -y0, 0),
                         Vec3(0, 0, z0), Vec3(0, 0, -z0)})
-    toml += fmt::format("[[mass]]\nname = \"m{}\"\nmass_kg = {:.17g}\nposition_m = [{:.17g}, "
-                        "{:.17g}, {:.17g}]\n",
-                        ++n, brick_mass / 6.0, r.x(), r.y(), r.z());
+    toml += fmt::format(
+        "[[mass]]\nname = \"m{}\"\nmass_kg = {:.17g}\nposition_m = [{:.17g}, "
+        "{:.17g}, {:.17g}]\n",
+        ++n, brick_mass / 6.0, r.x(), r.y(), r.z());
   return inline_airframe(toml);
 }
 
@@ -58,8 +58,9 @@ const Sample brick_published[] = {
 TEST(NescCheckCase, TheBricksInertiaIsThePublishedOne) {
   const Airframe af = brick();
   EXPECT_TRUE(near(af.mass, brick_mass, 1e-15));
-  EXPECT_TRUE(near_all(af.inertia_b, Vec3(brick_Ixx, brick_Iyy, brick_Izz).asDiagonal().toDenseMatrix(),
-                       1e-14, 1e-18));
+  EXPECT_TRUE(near_all(af.inertia_b,
+                       Vec3(brick_Ixx, brick_Iyy, brick_Izz).asDiagonal().toDenseMatrix(), 1e-14,
+                       1e-18));
 }
 
 // Atmospheric check case 2: the body rates of the tumbling brick over 30 s, with each of our

@@ -357,8 +357,8 @@ TEST_P(AeroKernel, ANanFlowGivesNanLoads) {
 
 INSTANTIATE_TEST_SUITE_P(EverySupportedVariant, AeroKernel,
                          ::testing::ValuesIn(supported_simd_variants()),
-                         [](const ::testing::TestParamInfo<SimdVariant>& info) {
-                           return std::string(to_string(info.param));
+                         [](const ::testing::TestParamInfo<SimdVariant>& variant) {
+                           return std::string(to_string(variant.param));
                          });
 
 }  // namespace airplane::test

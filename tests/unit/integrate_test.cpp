@@ -61,6 +61,24 @@ TEST(Integrators, AdaptiveMeetsItsTolerance) {
   }
 }
 
+// One adaptive step by itself: accepted within the tolerance, with the proposed next step
+// larger for a small error; a step far too long for the tolerance is rejected and keeps the
+// state.
+TEST(Integrators, OneAdaptiveStep) {
+  const Airframe af = spinning_body();
+  const State x = spinning_start();
+  const AdaptiveStep s = step_dopri5(af, x, 0.01, {1e-9, 1e-9});
+  ASSERT_TRUE(s.accepted);
+  EXPECT_LE(s.error, 1.0);
+  EXPECT_GT(s.h_next, 0.01);
+  const State fine = step_rk4(af, step_rk4(af, x, 0.005), 0.005);
+  EXPECT_LT((s.state.omega_b - fine.omega_b).norm(), 1e-8);
+  const AdaptiveStep r = step_dopri5(af, x, 5.0, {1e-12, 1e-12});
+  EXPECT_FALSE(r.accepted);
+  EXPECT_LT(r.h_next, 5.0);
+  EXPECT_EQ(r.state.omega_b, x.omega_b);
+}
+
 // First same as last: the seventh slope of an accepted step is the first of the next, so a
 // flight costs one evaluation and six per attempted step (it cost seven per attempt).
 TEST(Integrators, AdaptiveReusesTheLastStageOfAStep) {

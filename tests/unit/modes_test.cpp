@@ -43,8 +43,10 @@ TEST(Modes, EigenvectorsHoldWhatTheirNamesSay) {
   const std::vector<Mode> m = modes_at(0.0, &V);
   const auto mag = [](const Mode& mode, int k) { return std::abs(mode.eigenvector(k)); };
   // Longitudinal modes are purely longitudinal, lateral ones purely lateral.
-  for (const char* lon : {"short_period", "phugoid"}) EXPECT_LT(mode_named(m, lon)->lateral_share, 1e-9);
-  for (const char* lat : {"roll", "dutch_roll", "spiral"}) EXPECT_GT(mode_named(m, lat)->lateral_share, 1 - 1e-9);
+  for (const char* lon : {"short_period", "phugoid"})
+    EXPECT_LT(mode_named(m, lon)->lateral_share, 1e-9);
+  for (const char* lat : {"roll", "dutch_roll", "spiral"})
+    EXPECT_GT(mode_named(m, lat)->lateral_share, 1 - 1e-9);
   // Phugoid: speed and pitch; short period: angle of attack and pitch rate.
   const Mode& ph = *mode_named(m, "phugoid");
   EXPECT_GT(mag(ph, lin_u), 10 * mag(ph, lin_w));
@@ -66,7 +68,7 @@ TEST(Modes, EigenvectorsHoldWhatTheirNamesSay) {
 // doubles in ln 2 / 0.25 and has period 2 pi / 3 and |lambda| = sqrt(9.0625).
 TEST(Modes, QuantitiesOfKnownEigenvalues) {
   HandModel h;
-  h.pair(lin_w, lin_q, -0.5, 1.2, 1.0);       // short period
+  h.pair(lin_w, lin_q, -0.5, 1.2, 1.0);        // short period
   h.pair(lin_u, lin_phi_e, 0.25, 3.0, 100.0);  // phugoid: speed
   const std::vector<Mode> m = find_modes(h.af, h.lin);
   const Mode* sp = mode_named(m, "short_period");
@@ -110,7 +112,9 @@ TEST(Modes, SpiralIsUnstableWithoutDihedralAndStableWithEight) {
   // Every other mode is stable at both.
   for (double g : {0.0, 8.0})
     for (const Mode& m : modes_at(g))
-      if (m.name != "spiral") EXPECT_TRUE(m.stable) << m.name << " at " << g;
+      if (m.name != "spiral") {
+        EXPECT_TRUE(m.stable) << m.name << " at " << g;
+      }
 }
 
 }  // namespace airplane::test
