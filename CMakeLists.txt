@@ -45,14 +45,12 @@ target_compile_options(airplane_warnings INTERFACE
   $<$<BOOL:${AIRPLANE_WERROR}>:-Werror>)
 add_library(airplane::warnings ALIAS airplane_warnings)
 
-# The build tree as an installed prefix would look to the code that finds its data next to
-# the program (src/bundled_models.cpp, src/view/view.cpp): BUILD/share/airplane/models and
-# .../view are links to the source folders, so that no source path is compiled in.
+# The build tree as an installed prefix would look to src/bundled_models.cpp, which finds the
+# models next to the binary: BUILD/share/airplane/models is a link to the source tree's
+# models/, so that no source path is compiled in (the view's files are copied, below).
 file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_DATADIR}/airplane)
 file(CREATE_LINK ${PROJECT_SOURCE_DIR}/models
      ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_DATADIR}/airplane/models SYMBOLIC)
-file(CREATE_LINK ${PROJECT_SOURCE_DIR}/web/view
-     ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_DATADIR}/airplane/view SYMBOLIC)
 
 # The library target is airplane_lib, seen from outside as airplane::airplane (libairplane);
 # the name `airplane` belongs to the command-line program.
@@ -69,7 +67,6 @@ add_library(airplane_lib
   src/mass.cpp
   src/math.cpp
   src/modes.cpp
-  src/paper.cpp
   src/rule.cpp
   src/simd.cpp
   src/spec.cpp
@@ -80,10 +77,7 @@ add_library(airplane_lib
   src/io/atomic_file.cpp
   src/io/csv.cpp
   src/io/initial_file.cpp
-  src/io/json.cpp
   src/io/model_file.cpp
-  src/io/report.cpp
-  src/io/svg.cpp
   src/io/text_file.cpp
   src/io/toml_fields.cpp
 )
@@ -114,6 +108,22 @@ target_compile_options(airplane_lib PRIVATE -fno-math-errno -fno-trapping-math)
 set_target_properties(airplane_lib PROPERTIES OUTPUT_NAME airplane EXPORT_NAME airplane
                                               POSITION_INDEPENDENT_CODE ON)
 
+# The report: results as JSON (the schema of every --json), CSV, SVG figures and the
+# reproduction's HTML page. A library of its own, airplane::report, on top of libairplane;
+# the engine never includes it.
+add_library(airplane_report
+  src/report/json.cpp
+  src/report/paper.cpp
+  src/report/plot.cpp
+  src/report/sweep_csv.cpp
+  src/report/three_view.cpp
+)
+add_library(airplane::report ALIAS airplane_report)
+target_link_libraries(airplane_report PUBLIC airplane::airplane nlohmann_json::nlohmann_json
+                      PRIVATE fmt::fmt $<BUILD_INTERFACE:airplane_warnings>)
+set_target_properties(airplane_report PROPERTIES OUTPUT_NAME airplane-report EXPORT_NAME report
+                                                 POSITION_INDEPENDENT_CODE ON)
+
 # The 3-D view (airplane view, paper's view.html): the page's data as JSON and the page put
 # together from web/view/ and three.js. Apart from the engine: it renders results.
 add_library(airplane_view STATIC src/view/view.cpp)
@@ -140,7 +150,7 @@ add_executable(airplane
   apps/airplane/cmd_view.cpp
   apps/airplane/interrupt.cpp
 )
-target_link_libraries(airplane PRIVATE airplane::airplane airplane_view CLI11::CLI11 fmt::fmt
+target_link_libraries(airplane PRIVATE airplane::report airplane_view CLI11::CLI11 fmt::fmt
                                        airplane_warnings)
 
 if(AIRPLANE_FUZZ)
@@ -163,7 +173,7 @@ if(_airplane_lib_type STREQUAL "STATIC_LIBRARY")
 else()
   set(AIRPLANE_STATIC FALSE)
   # 0.x: every minor version may break the ABI.
-  set_target_properties(airplane_lib PROPERTIES VERSION ${PROJECT_VERSION}
+  set_target_properties(airplane_lib airplane_report PROPERTIES VERSION ${PROJECT_VERSION}
                         SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
   # A shared libairplane: the installed program finds it relative to itself.
   file(RELATIVE_PATH _airplane_bin_to_lib ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR}
@@ -176,27 +186,37 @@ install(DIRECTORY include/airplane DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
         FILES_MATCHING PATTERN "*.hpp" PATTERN "view.hpp" EXCLUDE)
 install(FILES ${PROJECT_BINARY_DIR}/include/airplane/version.hpp
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/airplane)
-install(TARGETS airplane_lib EXPORT airplaneTargets
+install(TARGETS airplane_lib airplane_report EXPORT airplaneTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS airplane RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY models/ DESTINATION ${AIRPLANE_INSTALL_MODELSDIR})
 # The 3-D view's page files, and a copy of Debian's three.js r111 (libjs-three) beside them so
-# that the installed program needs nothing outside its prefix (src/view/view.cpp looks there).
-install(DIRECTORY web/view/ DESTINATION ${CMAKE_INSTALL_DATADIR}/airplane/view
-        FILES_MATCHING PATTERN "*.html" PATTERN "*.css" PATTERN "*.js")
+# that the installed program needs nothing outside its prefix; the same layout in the build
+# tree (share/airplane/view beside the program), copied again whenever a file changes.
+# src/view/view.cpp looks in both.
+set(_view_files view.html view.css view.js)
 find_path(AIRPLANE_THREE_JS_DIR three.min.js PATHS /usr/share/javascript/three NO_DEFAULT_PATH
-          DOC "three.js r111 (Debian's libjs-three), copied into the installed view folder")
+          DOC "three.js r111 (Debian's libjs-three), copied into the view folder")
+set(_three_files "")
 if(AIRPLANE_THREE_JS_DIR AND EXISTS ${AIRPLANE_THREE_JS_DIR}/examples/js/controls/OrbitControls.js)
-  install(FILES ${AIRPLANE_THREE_JS_DIR}/three.min.js
-          DESTINATION ${CMAKE_INSTALL_DATADIR}/airplane/view/three)
-  install(FILES ${AIRPLANE_THREE_JS_DIR}/examples/js/controls/OrbitControls.js
-          DESTINATION ${CMAKE_INSTALL_DATADIR}/airplane/view/three/examples/js/controls)
+  set(_three_files three.min.js examples/js/controls/OrbitControls.js)
 else()
   message(STATUS "three.js (Debian's libjs-three) not found: `airplane view` will look for it "
                  "at run time (AIRPLANE_THREE_JS_DIR)")
 endif()
+foreach(_f IN LISTS _view_files)
+  configure_file(web/view/${_f} ${PROJECT_BINARY_DIR}/share/airplane/view/${_f} COPYONLY)
+  install(FILES web/view/${_f} DESTINATION ${CMAKE_INSTALL_DATADIR}/airplane/view)
+endforeach()
+foreach(_f IN LISTS _three_files)
+  get_filename_component(_d ${_f} DIRECTORY)
+  configure_file(${AIRPLANE_THREE_JS_DIR}/${_f} ${PROJECT_BINARY_DIR}/share/airplane/view/three/${_f}
+                 COPYONLY)
+  install(FILES ${AIRPLANE_THREE_JS_DIR}/${_f}
+          DESTINATION ${CMAKE_INSTALL_DATADIR}/airplane/view/three/${_d})
+endforeach()
 
 install(EXPORT airplaneTargets NAMESPACE airplane:: DESTINATION ${AIRPLANE_INSTALL_CMAKEDIR})
 configure_package_config_file(cmake/airplaneConfig.cmake.in

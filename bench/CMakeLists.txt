@@ -5,5 +5,5 @@ if(NOT benchmark_FOUND)
   return()
 endif()
 add_executable(airplane_bench airplane_bench.cpp)
-target_link_libraries(airplane_bench PRIVATE airplane::airplane benchmark::benchmark
+target_link_libraries(airplane_bench PRIVATE airplane::report benchmark::benchmark
                       airplane_warnings)

@@ -351,12 +351,12 @@ json view_json(const ViewScene& scene) {
 fs::path view_files_dir() {
   std::vector<fs::path> candidates;
   if (const char* env = std::getenv("AIRPLANE_VIEW_DIR"); env && *env) candidates.emplace_back(env);
-  // Installed: PREFIX/share/airplane/view beside PREFIX/bin; the build tree:
-  // BUILD/share/airplane/view (a link to web/view, made by CMake) beside BUILD/airplane.
   const fs::path bin = own_binary();
   if (!bin.empty()) {
+    // Installed: PREFIX/bin/airplane and PREFIX/share/airplane/view; a build tree: the
+    // program and share/airplane/view side by side.
     candidates.push_back(bin.parent_path().parent_path() / AIRPLANE_INSTALL_DATADIR / "view");
-    candidates.push_back(bin.parent_path() / AIRPLANE_INSTALL_DATADIR / "view");
+    candidates.push_back(bin.parent_path() / "share/airplane/view");
   }
   std::string tried;
   for (const fs::path& p : candidates) {
