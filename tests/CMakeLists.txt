@@ -33,8 +33,8 @@ add_executable(airplane_tests
 )
 # ${PROJECT_SOURCE_DIR}/src: the library's private headers (the aerodynamics' panel arrays).
 target_include_directories(airplane_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(airplane_tests PRIVATE airplane::report airplane_view fmt::fmt
-                      GTest::gtest_main GTest::gmock airplane_warnings)
+target_link_libraries(airplane_tests PRIVATE airplane::report fmt::fmt GTest::gtest_main
+                      GTest::gmock airplane_warnings)
 gtest_discover_tests(airplane_tests DISCOVERY_TIMEOUT 60)
 
 # Counts heap allocations with a replaced global operator new, so it is a program of its own.

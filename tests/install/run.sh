@@ -59,7 +59,7 @@ if [[ $cxxflags == *-fsanitize* ]]; then
   step "source paths in the installed binaries: not checked in a sanitized build"
 else
   step "no path of the source tree ($root) in the installed library, program or module"
-  for f in "$prefix/$libdir"/libairplane.* "$prefix/$bindir/airplane" \
+  for f in "$prefix/$libdir"/libairplane* "$prefix/$bindir/airplane" \
     ${pydir:+"$prefix/$pydir"/airplane*.so}; do
     [[ -f $f && ! -L $f ]] || continue
     strip --strip-debug -o "$tmp/stripped" "$f"
