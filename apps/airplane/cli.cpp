@@ -116,6 +116,11 @@ void add_altitude_option(CLI::App* cmd, double& altitude_ft) {
       ->check(number_in(-16404.0, 262467.0, "ft"));
 }
 
+void add_threads_option(CLI::App* cmd, int& threads) {
+  cmd->add_option("--threads", threads, "worker threads, 0 for all cores (default: all cores)")
+      ->check(whole_number_in(0, 1024));
+}
+
 void add_set_option(CLI::App* cmd, std::vector<std::string>& set) {
   cmd->add_option("--set", set,
                   "KEY=VALUE: replace a number of the model file before it is read, with the "
@@ -132,10 +137,24 @@ std::vector<Override> set_overrides(const std::vector<std::string>& set) {
   return out;
 }
 
+void add_aero_option(CLI::App* cmd, std::string& aero) {
+  cmd->add_option("--aero", aero,
+                  "aerodynamics model: strip (strip theory, the note's) or vortex-lattice "
+                  "(alias lifting-line; docs/vortex-lattice.md); default: the model file's "
+                  "[model] aerodynamics, else strip")
+      ->check(CLI::IsMember({"strip", "vortex-lattice", "lifting-line"}))
+      ->type_name("NAME");
+}
+
+void apply_aero(AirframeSpec& spec, const std::string& aero) {
+  if (!aero.empty()) spec.aerodynamics = *aero_model_named(aero);
+}
+
 void add_model_options(CLI::App* cmd, ModelOptions& o, bool dihedral) {
   cmd->add_option("model", o.model,
                   "model file, or the name of a bundled model (default: cessna150)");
   add_set_option(cmd, o.set);
+  add_aero_option(cmd, o.aero);
   if (dihedral)
     cmd->add_option("--dihedral-deg", o.dihedral_deg,
                     "wing dihedral, deg (replaces the model file's value)")
@@ -143,15 +162,21 @@ void add_model_options(CLI::App* cmd, ModelOptions& o, bool dihedral) {
   cmd->add_flag("--json", o.json, "print one JSON object on stdout");
 }
 
+AirframeSpec read_edited(const std::string& model, const std::vector<Override>& overrides) {
+  const AirframeSpec file = read_model(resolve_model(model));
+  return edited(file, resolve_overrides(file, overrides));
+}
+
 LoadedModel load(const ModelOptions& o) {
-  ModelSource source = ModelSource::read(resolve_model(o.model));
+  const AirframeSpec file = read_model(resolve_model(o.model));
   std::vector<Override> overrides = set_overrides(o.set);
   // --dihedral-deg after --set: it is the more specific of the two.
   if (o.dihedral_deg)
-    for (const Override& d : dihedral_overrides(source, *o.dihedral_deg)) overrides.push_back(d);
-  AirframeSpec spec = source.spec(overrides);
+    for (const Override& d : dihedral_overrides(file, *o.dihedral_deg)) overrides.push_back(d);
+  AirframeSpec spec = edited(file, resolve_overrides(file, overrides));
+  apply_aero(spec, o.aero);
   Airframe af = compile(spec);
-  return {std::move(source), std::move(overrides), std::move(spec), std::move(af)};
+  return {std::move(spec), std::move(af)};
 }
 
 Progress::Progress(std::string label, std::size_t total)

@@ -26,7 +26,7 @@ std::string sweep_csv_row(const CaseResult& c, bool neutral) {
          {c.spiral, c.fit.valid ? c.fit.rate : NAN, yaw_rate_at(c, 50.0), yaw_rate_at(c, 100.0),
           c.trim.alpha / u::deg, c.trim.gamma / u::deg, c.trim.cas / u::kt, c.trim.tas / u::kt})
       row += "," + num(v);
-    if (neutral) row += "," + num(c.neutral.dihedral_deg);
+    if (neutral) row += "," + num(c.neutral.dihedral / u::deg);
   } else {
     row += neutral ? ",,,,,,,,," : ",,,,,,,,";
   }
