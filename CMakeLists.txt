@@ -76,6 +76,7 @@ add_library(airplane_lib
   src/study/convergence.cpp
   src/study/neutral_dihedral.cpp
   src/study/planforms.cpp
+  src/study/reproduction.cpp
   src/trim.cpp
   src/vortex_lattice.cpp
   src/io/airfoil_file.cpp
@@ -124,6 +125,7 @@ add_library(airplane_report
   src/report/json.cpp
   src/report/paper.cpp
   src/report/plot.cpp
+  src/report/template.cpp
   src/report/sweep_csv.cpp
   src/report/three_view.cpp
   src/report/view.cpp
@@ -136,6 +138,16 @@ target_compile_definitions(airplane_report PRIVATE
   AIRPLANE_INSTALL_DATADIR="${CMAKE_INSTALL_DATADIR}/airplane")
 set_target_properties(airplane_report PROPERTIES OUTPUT_NAME airplane-report EXPORT_NAME report
                                                  POSITION_INDEPENDENT_CODE ON)
+# The page templates (report/templates/) are data: installed to PREFIX/share/airplane/report
+# and found there at run time (src/report/template.cpp), and copied into the build tree's
+# share/airplane/report so that programs run from the build tree find them beside themselves.
+target_compile_definitions(airplane_report PRIVATE
+  AIRPLANE_INSTALL_DATADIR="${CMAKE_INSTALL_DATADIR}/airplane")
+file(GLOB _airplane_report_templates CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/report/templates/*)
+foreach(_template IN LISTS _airplane_report_templates)
+  get_filename_component(_name ${_template} NAME)
+  configure_file(${_template} ${PROJECT_BINARY_DIR}/share/airplane/report/${_name} COPYONLY)
+endforeach()
 
 add_executable(airplane
   apps/airplane/main.cpp
@@ -194,6 +206,7 @@ install(TARGETS airplane_lib airplane_report EXPORT airplaneTargets
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS airplane RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY models/ DESTINATION ${AIRPLANE_INSTALL_MODELSDIR})
+install(DIRECTORY report/templates/ DESTINATION ${CMAKE_INSTALL_DATADIR}/airplane/report)
 # The 3-D view's page files, and a copy of Debian's three.js r111 (libjs-three) beside them so
 # that the installed program needs nothing outside its prefix; the same layout in the build
 # tree (share/airplane/view beside the program), copied again whenever a file changes.

@@ -27,6 +27,7 @@
 #include "airplane/spec.hpp"
 #include "airplane/spec_edit.hpp"
 #include "airplane/state.hpp"
+#include "airplane/study/reproduction.hpp"
 #include "airplane/study.hpp"
 #include "airplane/trim.hpp"
 #include "airplane/units.hpp"

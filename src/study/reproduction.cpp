@@ -1,0 +1,74 @@
+#include "airplane/study/reproduction.hpp"
+
+#include <fmt/format.h>
+
+#include <chrono>
+
+#include "airplane/error.hpp"
+#include "airplane/spec_edit.hpp"
+#include "airplane/trim.hpp"
+
+namespace airplane {
+
+NoteReproduction reproduce_note(const AirframeSpec& spec,
+                                const std::vector<AirframeSpec>& planforms,
+                                const ReproductionOptions& o) {
+  namespace u = units;
+  const auto started = std::chrono::steady_clock::now();
+  const auto stage = [&](const std::string& what) {
+    if (o.progress) o.progress(what);
+    if (o.cancel && o.cancel->load()) throw RuntimeFailure("cancelled");
+  };
+  NoteReproduction r;
+  r.altitude = o.altitude;
+  const SourceLocation origin{"the reproduction's dihedral"};
+  stage("compiling the model");
+  r.airframe = compile(spec);
+
+  // The sweep of Fig. 4: the note's run at 0 ... 8 deg in 1 deg steps.
+  stage("sweeping the dihedral (Fig. 2-4)");
+  std::vector<std::vector<SpecEdit>> cases;
+  for (int g = 0; g <= 8; ++g) {
+    r.dihedrals_deg.push_back(g);
+    cases.push_back(dihedral_edits(spec, g * u::deg, origin));
+  }
+  StudyOptions so;
+  so.altitude = o.altitude;
+  r.sweep = run_cases(spec, cases, r.dihedrals_deg, so, o.threads, o.cancel);
+  if (r.sweep.size() != cases.size()) throw RuntimeFailure("cancelled");
+  for (const CaseResult& c : r.sweep)
+    if (!c.ok) throw RuntimeFailure(fmt::format("dihedral {} deg: {}", c.value, c.error));
+  const TrimResult& t0 = r.flat().trim;
+  const auto at_dihedral = [&](double deg) {
+    return compile(with_dihedral(spec, deg * u::deg, origin));
+  };
+  r.airframe_flat = at_dihedral(r.dihedrals_deg.front());
+  r.airframe_eight = at_dihedral(r.dihedrals_deg.back());
+
+  stage("finding the neutral dihedral");
+  r.neutral = neutral_dihedral(spec, 0.0, 8.0 * u::deg, o.altitude);
+  r.turn = steady_turn_dihedral(spec, o.altitude);
+  r.rule = rule_report(r.airframe, t0);
+  // The derivatives behind the rule: the model's, by surface, and the note's estimates.
+  r.all = lateral_derivatives(r.airframe, t0);
+  r.wing = lateral_derivatives(r.airframe, t0, SurfaceRole::wing);
+  r.fin = lateral_derivatives(r.airframe, t0, SurfaceRole::fin);
+  r.estimates = note_derivatives(r.airframe, t0);
+  const Airframe one = at_dihedral(1.0);
+  r.dihedral_effect =
+      lateral_derivatives(one, trim(one, o.altitude), SurfaceRole::wing).L_beta / u::deg;
+
+  stage("Section IV: planforms");
+  r.planforms = planform_study(planforms, o.altitude, o.threads);
+
+  stage("Table A1: the step-size study");
+  ConvergenceOptions co;
+  co.threads = o.threads;
+  co.cancel = o.cancel;
+  r.convergence =
+      convergence_study(r.airframe, with_sideslip(t0, so.sideslip), so.flight.duration, co);
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return r;
+}
+
+}  // namespace airplane
