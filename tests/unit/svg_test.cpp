@@ -430,7 +430,7 @@ TEST(PlotSvg, DegenerateDataGiveFiniteWellFormedDocuments) {
   specs[0].series = {PlotSeries{"flat", {0, 1, 2}, {5, 5, 5}}};
   specs[1].series = {PlotSeries{"one point", {3}, {-2}}};
   specs[2].series = {PlotSeries{"holes", {0, nan, 2, 3}, {1, 2, inf, nan}}};
-  specs[3].series = {PlotSeries{"empty"}, PlotSeries{"all missing", {nan, nan}, {nan, 1}}};
+  specs[3].series = {PlotSeries{"empty", {}, {}}, PlotSeries{"all missing", {nan, nan}, {nan, 1}}};
   specs[4].series = {PlotSeries{"huge", {0, 1}, {-1e308, 1e308}}};
   specs[5].series = {PlotSeries{"tiny", {0, 1e-300}, {1e-300, 2e-300}}};
   specs[6].series = {PlotSeries{"ranges", {0, 1}, {0, 1}}};
@@ -484,7 +484,7 @@ TEST(PlotSvg, LegendGoesWhereAsked) {
   const auto plot_area = [](const std::string& svg) {
     return tags(element(svg, "<clipPath"), "rect").at(0);
   };
-  for (const auto [where, left, top] :
+  for (const auto& [where, left, top] :
        {std::tuple{PlotSpec::Legend::top_left, true, true},
         std::tuple{PlotSpec::Legend::top_right, false, true},
         std::tuple{PlotSpec::Legend::bottom_left, true, false},
