@@ -77,7 +77,9 @@ TEST(OwnInertia, SolidBoxAsOneItemAgreesWithManyPointMasses) {
     const Mat3 midpoint_error = exact / (n * n);
     EXPECT_TRUE(near_all(Mat3(one.inertia_b - points.inertia_b), midpoint_error, 1e-9, 1e-12))
         << "n = " << n;
-    if (previous > 0.0) EXPECT_NEAR(previous / error, 4.0, 1e-6) << "n = " << n;
+    if (previous > 0.0) {
+      EXPECT_NEAR(previous / error, 4.0, 1e-6) << "n = " << n;
+    }
     previous = error;
   }
 }
@@ -112,7 +114,9 @@ TEST(OwnInertia, TiltedRodFixesTheSignOfTheProductsOfInertia) {
     EXPECT_TRUE(near_all(Mat3(one.inertia_b - many.inertia_b), missing, 1e-8, 1e-12))
         << "n = " << n;
     const double error = relative_difference(many.inertia_b, one.inertia_b);
-    if (previous > 0.0) EXPECT_NEAR(previous / error, 4.0, 1e-6) << "n = " << n;
+    if (previous > 0.0) {
+      EXPECT_NEAR(previous / error, 4.0, 1e-6) << "n = " << n;
+    }
     previous = error;
   }
 }
