@@ -6,6 +6,8 @@
 
 #include <fmt/format.h>
 
+#include "airplane/error.hpp"
+
 #include "airplane/units.hpp"
 
 namespace airplane {
@@ -65,7 +67,7 @@ const std::array<Layer, 8>& layers() {
 
 void check_domain(double altitude_m) {
   if (!(altitude_m >= c::min_altitude_m && altitude_m <= c::max_altitude_m)) {
-    throw std::domain_error(fmt::format(
+    throw OutsideAtmosphere(fmt::format(
         "altitude {} m is outside the US Standard Atmosphere 1976 model range [{} m, {} m]",
         altitude_m, c::min_altitude_m, c::max_altitude_m));
   }
@@ -154,7 +156,7 @@ double mach_from_impact_pressure(double qc, double p) {
 }
 void check_subsonic(double mach) {
   if (!(mach >= 0.0 && mach < 1.0))
-    throw std::domain_error(fmt::format("Mach {} is outside the subsonic airspeed relations", mach));
+    throw OutsideAtmosphere(fmt::format("Mach {} is outside the subsonic airspeed relations", mach));
 }
 }  // namespace
 

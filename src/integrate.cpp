@@ -293,7 +293,7 @@ FlightResult fly(const Airframe& af, const State& x0, const FlightOptions& o,
   };
   const auto cancelled = [&] { return o.cancel && o.cancel->load(std::memory_order_relaxed); };
   const auto cancel_message = [&] { return fmt::format("cancelled at t = {:.10g} s", r.t); };
-  const auto atmosphere_message = [&](const std::domain_error& e) {
+  const auto atmosphere_message = [&](const OutsideAtmosphere& e) {
     return fmt::format("at t = {:.10g} s a step left the atmosphere model: {}", r.t, e.what());
   };
 
@@ -316,7 +316,7 @@ FlightResult fly(const Airframe& af, const State& x0, const FlightOptions& o,
     StateVector y = to_vector(r.state), k1;
     try {
       k1 = rate(af, y, o.environment);
-    } catch (const std::domain_error& e) {
+    } catch (const OutsideAtmosphere& e) {
       return end(StopReason::atmosphere, atmosphere_message(e));
     }
     r.evaluations += 1;
@@ -327,7 +327,7 @@ FlightResult fly(const Airframe& af, const State& x0, const FlightOptions& o,
       Dopri5Attempt s;
       try {
         s = attempt_dopri5(af, y, k1, h_try, o.tolerance, o.environment);
-      } catch (const std::domain_error& e) {
+      } catch (const OutsideAtmosphere& e) {
         return end(StopReason::atmosphere, atmosphere_message(e));
       }
       r.evaluations += 6;
@@ -373,7 +373,7 @@ FlightResult fly(const Airframe& af, const State& x0, const FlightOptions& o,
     try {
       next = (o.method == Method::rk4) ? step_rk4(af, r.state, h, o.environment)
                                        : step_euler(af, r.state, h, o.environment);
-    } catch (const std::domain_error& e) {
+    } catch (const OutsideAtmosphere& e) {
       return end(StopReason::atmosphere, atmosphere_message(e));
     }
     r.evaluations += (o.method == Method::rk4) ? 4 : 1;

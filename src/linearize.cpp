@@ -26,11 +26,12 @@ LinearVector tangent_rate(const Airframe& airframe, const State& reference,
   return f;
 }
 
-Linearization linearize(const Airframe& airframe, const State& reference) {
+Linearization linearize(const Airframe& airframe, const State& reference,
+                        const Environment& environment) {
   Linearization lin;
   lin.reference = reference;
-  lin.density = standard_density(altitude(reference));
-  Environment env;
+  lin.density = environment.density ? *environment.density : standard_density(altitude(reference));
+  Environment env = environment;
   env.density = lin.density;
   const double speed = std::max(reference.v_b.norm(), 1.0);
   lin.residual = tangent_rate(airframe, reference, LinearVector::Zero(), env).norm();

@@ -41,12 +41,16 @@ constexpr double deg = units::deg;
 
 double pitching_moment_coefficient(const Airframe& af, double alpha) { return cm_of(af, alpha); }
 
-TrimResult trim(const Airframe& af, double altitude_m) {
+TrimResult trim(const Airframe& af, double altitude_m, const Environment& env) {
   if (af.panels.empty())
     throw RuntimeFailure("cannot trim: the model has no aerodynamic panels, so a bare body has "
                          "no glide (it can still be flown ballistically with --initial)");
-  const double rho = standard_density(altitude_m);
-  const double W = af.mass * units::g0;
+  if (!(env.g > 0.0 && std::isfinite(env.g)))
+    throw RuntimeFailure(fmt::format("cannot trim a glide in gravity g = {} m/s^2", env.g));
+  const double rho = env.density ? *env.density : standard_density(altitude_m);
+  if (!(rho > 0.0 && std::isfinite(rho)))
+    throw RuntimeFailure(fmt::format("cannot trim in air of density {} kg/m^3", rho));
+  const double W = af.mass * env.g;
 
   // 1. Angle of attack: scan Cm over +-89 deg for sign changes, refine each by Brent.
   struct Root {
@@ -134,7 +138,7 @@ TrimResult trim(const Airframe& af, double altitude_m) {
   t.state.q_nb = quat_from_euler({0.0, t.theta, 0.0});
   t.state.v_b = t.tas * Vec3(std::cos(t.alpha), 0.0, std::sin(t.alpha));
   t.state.omega_b = Vec3::Zero();
-  const Wrench total = total_wrench(af, t.state);
+  const Wrench total = total_wrench(af, t.state, env);
   t.residual = std::max(total.F_b.norm() / W, total.M_b.norm() / (W * af.reference_chord));
   return t;
 }

@@ -28,7 +28,8 @@ inline constexpr double max_altitude_m = 80000.0;    // geometric
 }  // namespace atmosphere_constants
 
 /// Standard atmosphere at geometric altitude `altitude_m` (m above mean sea level).
-/// Valid on [-5 km, 80 km]; throws std::domain_error outside (and for NaN).
+/// Valid on [-5 km, 80 km]; throws OutsideAtmosphere (error.hpp)
+/// outside (and for NaN).
 AtmosphereState standard_atmosphere(double altitude_m);
 
 /// Density only, at geometric altitude `altitude_m` (m). Same domain as standard_atmosphere.

@@ -29,7 +29,7 @@ struct Environment {
 /// with F_b, M_b the aerodynamic wrench about the CG and the density of the US Standard
 /// Atmosphere 1976 at the current altitude (or env.density when set). The quaternion is normalised before it is turned
 /// into a rotation matrix, so the intermediate stages of an integrator may drift off unit norm.
-/// Throws std::domain_error when the altitude leaves the atmosphere model (-5 km ... 80 km).
+/// Throws OutsideAtmosphere (error.hpp) when the altitude leaves the atmosphere model (-5 km ... 80 km).
 StateDerivative derivative(const Airframe& airframe, const State& x, const Environment& env = {});
 
 /// Net force and moment about the CG (aerodynamics plus gravity), body axes, at state x.

@@ -41,4 +41,12 @@ class RuntimeFailure : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// A state outside the range of the atmosphere model (geometric altitude outside -5 ... 80 km,
+/// or NaN) or of the subsonic airspeed relations (Mach >= 1): a RuntimeFailure that a flight
+/// can tell apart, to stop with its own reason.
+class OutsideAtmosphere : public RuntimeFailure {
+ public:
+  using RuntimeFailure::RuntimeFailure;
+};
+
 }  // namespace airplane

@@ -58,8 +58,10 @@ LinearVector tangent_rate(const Airframe& airframe, const State& reference, cons
                           const Environment& env);
 
 /// Central-difference Jacobian of tangent_rate at dx = 0, with steps of 1e-6 of each
-/// state's scale (airspeed for velocities, 1 rad/s and 1 rad otherwise). The density is held
-/// at the standard atmosphere's value at the reference altitude.
-Linearization linearize(const Airframe& airframe, const State& reference);
+/// state's scale (airspeed for velocities, 1 rad/s and 1 rad otherwise), in `env`: its gravity,
+/// and its density when set, else the standard atmosphere's at the reference altitude, held
+/// there (the altitude is not a state of the linear system).
+Linearization linearize(const Airframe& airframe, const State& reference,
+                        const Environment& env = {});
 
 }  // namespace airplane

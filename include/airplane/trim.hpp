@@ -13,6 +13,7 @@
 ///   3. airspeed: q S_ref |C_F| = W.
 
 #include "airplane/airframe.hpp"
+#include "airplane/dynamics.hpp"
 #include "airplane/state.hpp"
 
 namespace airplane {
@@ -36,10 +37,12 @@ struct TrimResult {
   State state;         ///< the trimmed state: wings level, heading north, at `altitude`
 };
 
-/// Trims `airframe` at `altitude_m` (geometric, m). Throws RuntimeFailure, saying why, when
-/// no steady glide exists: no panels, the pitching moment never vanishes, the only
-/// equilibria are statically unstable or have negative lift, or the airspeed is not subsonic.
-TrimResult trim(const Airframe& airframe, double altitude_m);
+/// Trims `airframe` at `altitude_m` (geometric, m) in `env`: its gravity g sets the weight,
+/// its density (when set, else the standard atmosphere's at `altitude_m`) the airspeed. Throws
+/// RuntimeFailure, saying why, when no steady glide exists: no panels, the pitching moment
+/// never vanishes, the only equilibria are statically unstable or have negative lift, or the
+/// airspeed is not subsonic; OutsideAtmosphere for an altitude outside the atmosphere model.
+TrimResult trim(const Airframe& airframe, double altitude_m, const Environment& env = {});
 
 /// The trimmed state with a sideslip: the body-axis air velocity is turned by `beta` (rad,
 /// positive: air from the right, v > 0) at the same airspeed and angle of attack; the

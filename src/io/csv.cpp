@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "airplane/atmosphere.hpp"
+#include "airplane/error.hpp"
 #include "airplane/units.hpp"
 
 namespace airplane {
@@ -19,7 +20,7 @@ std::array<double, flight_columns.size()> flight_row(double t, const State& x) {
   double cas = std::numeric_limits<double>::quiet_NaN();
   try {
     cas = cas_from_tas(a.tas, altitude(x));
-  } catch (const std::domain_error&) {
+  } catch (const OutsideAtmosphere&) {
     // Outside the atmosphere model or supersonic: no calibrated airspeed.
   }
   return {t,

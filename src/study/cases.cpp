@@ -106,7 +106,7 @@ void start_case(CaseWork& w, const AirframeSpec& base, const std::vector<SpecEdi
   w.spec = edited(base, edits);
   w.af.emplace(compile(w.spec));  // InputError for a configuration that does not compile
   try {
-    w.r.trim = trim(*w.af, o.altitude);
+    w.r.trim = trim(*w.af, o.altitude, o.flight.environment);
     w.trimmed = true;
   } catch (const RuntimeFailure& e) {
     w.failure[part_count] = e.what();
@@ -123,7 +123,7 @@ void run_part(CaseWork& w, Part p, const StudyOptions& o) {
   CaseResult& r = w.r;
   try {
     if (p == modes_part) {
-      r.linearization = linearize(*w.af, r.trim.state);
+      r.linearization = linearize(*w.af, r.trim.state, o.flight.environment);
       r.modes = find_modes(*w.af, r.linearization);
     } else if (p == flight_part) {
       // The note's flight, keeping every Nth state.

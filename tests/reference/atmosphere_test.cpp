@@ -58,9 +58,9 @@ TEST(Atmosphere, IsContinuousAcrossLayerBoundaries) {
 }
 
 TEST(Atmosphere, RejectsAltitudesOutsideTheModel) {
-  EXPECT_THROW(standard_atmosphere(-5001.0), std::domain_error);
-  EXPECT_THROW(standard_atmosphere(80001.0), std::domain_error);
-  EXPECT_THROW(standard_atmosphere(std::nan("")), std::domain_error);
+  EXPECT_THROW(standard_atmosphere(-5001.0), OutsideAtmosphere);
+  EXPECT_THROW(standard_atmosphere(80001.0), OutsideAtmosphere);
+  EXPECT_THROW(standard_atmosphere(std::nan("")), OutsideAtmosphere);
   EXPECT_NO_THROW(standard_atmosphere(-5000.0));
 }
 
@@ -72,7 +72,7 @@ TEST(Atmosphere, DensityAgreesWithTheFullState) {
 TEST(Atmosphere, SpeedOfSoundAgreesWithTheFullState) {
   for (double z : {-3000.0, 0.0, 1524.0, 11000.0, 25000.0, 60000.0, 80000.0})
     EXPECT_EQ(standard_speed_of_sound(z), standard_atmosphere(z).speed_of_sound_m_s);
-  EXPECT_THROW(standard_speed_of_sound(80001.0), std::domain_error);
+  EXPECT_THROW(standard_speed_of_sound(80001.0), OutsideAtmosphere);
 }
 
 TEST(Airspeed, CalibratedEqualsTrueAtSeaLevel) {
@@ -97,7 +97,7 @@ TEST(Airspeed, CalibratedIsNearEquivalentAtLowMach) {
 }
 
 TEST(Airspeed, RejectsSupersonicSpeeds) {
-  EXPECT_THROW(cas_from_tas(400.0, 0.0), std::domain_error);
+  EXPECT_THROW(cas_from_tas(400.0, 0.0), OutsideAtmosphere);
 }
 
 }  // namespace airplane::test

@@ -12,6 +12,22 @@ TEST(Linearize, TrimIsAnEquilibriumOfTheTangentDynamics) {
   EXPECT_TRUE(near(lin.density, standard_density(test_altitude_m), 1e-15));
 }
 
+// The environment's density and gravity reach the linear system: the trim of a given
+// density is an equilibrium of the tangent dynamics in that density.
+TEST(Linearize, TakesTheEnvironment) {
+  const Airframe af = bundled_airframe();
+  Environment sea;
+  sea.density = 1.225;
+  sea.g = 9.7;
+  const TrimResult t = trim(af, test_altitude_m, sea);
+  const Linearization in_sea = linearize(af, t.state, sea);
+  EXPECT_EQ(in_sea.density, 1.225);
+  EXPECT_LT(in_sea.residual, 1e-9);
+  const Linearization standard = linearize(af, t.state);
+  EXPECT_NE(standard.density, 1.225);
+  EXPECT_GT(standard.residual, 1e-3);  // not an equilibrium in the standard air
+}
+
 TEST(Linearize, PerturbedAppliesTheRotationInEarthAxes) {
   State x;
   x.q_nb = quat_from_euler({0.0, -0.05, 0.0});

@@ -55,6 +55,47 @@ TEST(Trim, CalibratedAirspeedHardlyDependsOnAltitude) {
   EXPECT_GT(high.tas, low.tas * 1.1);
 }
 
+// The environment sets the weight and the air: twice the gravity needs twice the dynamic
+// pressure at the same angle of attack; a given density sets the true airspeed from it.
+TEST(Trim, TakesGravityAndDensityFromTheEnvironment) {
+  const Airframe af = bundled_airframe();
+  const TrimResult standard = trim(af, test_altitude_m);
+  Environment heavy;
+  heavy.g = 2.0 * units::g0;
+  const TrimResult h = trim(af, test_altitude_m, heavy);
+  EXPECT_TRUE(near(h.alpha, standard.alpha, 1e-14));
+  EXPECT_TRUE(near(h.q, 2.0 * standard.q, 1e-12));
+  EXPECT_TRUE(near(h.tas, std::sqrt(2.0) * standard.tas, 1e-12));
+  EXPECT_LT(h.residual, 1e-12);  // balanced in its own gravity
+  // Balanced in the environment it was trimmed in, not in the standard one.
+  EXPECT_GT(total_wrench(af, h.state).F_b.norm(), 0.1 * af.mass * units::g0);
+  EXPECT_LT(total_wrench(af, h.state, heavy).F_b.norm(), 1e-9 * af.mass * units::g0);
+
+  Environment sea;
+  sea.density = 1.225;
+  const TrimResult s = trim(af, test_altitude_m, sea);
+  EXPECT_TRUE(near(s.q, standard.q, 1e-12));
+  EXPECT_TRUE(near(s.tas, std::sqrt(2.0 * s.q / 1.225), 1e-14));
+  EXPECT_LT(s.tas, standard.tas);  // denser than at the test altitude
+  EXPECT_LT(s.residual, 1e-12);
+
+  Environment none;
+  none.g = 0.0;
+  EXPECT_THROW(trim(af, test_altitude_m, none), RuntimeFailure);
+}
+
+// Outside the atmosphere model the library says so with its own error, a RuntimeFailure.
+TEST(Trim, AnAltitudeOutsideTheAtmosphereIsARuntimeFailure) {
+  const Airframe af = bundled_airframe();
+  EXPECT_THROW(trim(af, 90000.0), OutsideAtmosphere);
+  try {
+    trim(af, std::nan(""));
+    ADD_FAILURE() << "no error";
+  } catch (const RuntimeFailure& e) {
+    EXPECT_THAT(e.what(), HasSubstr("outside the US Standard Atmosphere"));
+  }
+}
+
 TEST(Trim, SideslipTurnsTheVelocityAtTheSameSpeed) {
   const TrimResult t = trim(bundled_airframe(), test_altitude_m);
   const State x = with_sideslip(t, 1.0 * units::deg);
