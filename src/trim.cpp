@@ -1,11 +1,13 @@
 #include "airplane/trim.hpp"
 
+#include <fmt/format.h>
+
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <string>
 #include <vector>
-
-#include <fmt/format.h>
 
 #include "airplane/aero.hpp"
 #include "airplane/atmosphere.hpp"
@@ -48,7 +50,12 @@ TrimResult trim(const Airframe& af, double altitude_m) {
   const double rho = standard_density(altitude_m);
   const double W = af.mass * units::g0;
 
-  // 1. Angle of attack: scan Cm over +-89 deg for sign changes, refine each by Brent.
+  // 1. Angle of attack: scan Cm over +-89 deg in steps of 0.25 deg for sign changes, refine
+  // each by Brent. The scan runs outwards from 0 deg, both ways, and stops once the stable,
+  // positive-lift root nearest 0 deg is known (no unscanned step lies nearer 0 than it): the
+  // same grid, the same brackets, the same root as a scan of the whole range, in a fraction
+  // of its evaluations (each one a lattice solution with the vortex lattice, which is
+  // decambered past stall). Without such a root the whole range is scanned.
   struct Root {
     double alpha;
     bool stable;
@@ -57,19 +64,49 @@ TrimResult trim(const Airframe& af, double altitude_m) {
   std::vector<Root> roots;
   const double step = 0.25 * deg, lo = -89.0 * deg;
   const int n = static_cast<int>(std::lround(178.0 / 0.25));
-  double a0 = lo, c0 = cm_of(af, a0);
-  double cm_min = c0, cm_max = c0;
-  for (int i = 1; i <= n; ++i) {
-    const double a1 = lo + i * step, c1 = cm_of(af, a1);
-    cm_min = std::min(cm_min, c1);
-    cm_max = std::max(cm_max, c1);
+  const auto grid = [&](int i) { return lo + i * step; };
+  const int mid = n / 2;  // 0 deg
+  std::vector<double> cm(static_cast<std::size_t>(n) + 1);
+  const auto cm_at = [&](int i) -> double& { return cm[static_cast<std::size_t>(i)]; };
+  cm_at(mid) = cm_of(af, grid(mid));
+  double cm_min = cm_at(mid), cm_max = cm_at(mid);
+  // The step [grid(i - 1), grid(i)], its ends' Cm known.
+  const auto scan_step = [&](int i) {
+    const double a0 = grid(i - 1), a1 = grid(i), c0 = cm_at(i - 1), c1 = cm_at(i);
     if ((c0 > 0.0) != (c1 > 0.0)) {
       const double a = find_root([&](double x) { return cm_of(af, x); }, a0, a1, c0, c1);
       roots.push_back({a, c1 < c0, lift_drag(unit_q_wrench(af, a).F_b, a).L});
     }
-    a0 = a1;
-    c0 = c1;
+  };
+  const auto qualifies = [](const Root& r) { return r.stable && r.lift > 0.0; };
+  int left = mid, right = mid;  // grid points scanned: left ... right
+  while (left > 0 || right < n) {
+    // The nearest qualifying root so far; stop when every unscanned step lies farther out.
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const Root& r : roots)
+      if (qualifies(r)) nearest = std::min(nearest, std::abs(r.alpha));
+    const double next_right =
+        right < n ? std::abs(grid(right)) : std::numeric_limits<double>::infinity();
+    const double next_left =
+        left > 0 ? std::abs(grid(left)) : std::numeric_limits<double>::infinity();
+    if (std::min(next_left, next_right) > nearest) break;
+    if (right < n && (next_right <= next_left || left == 0)) {
+      ++right;
+      cm_at(right) = cm_of(af, grid(right));
+      cm_min = std::min(cm_min, cm_at(right));
+      cm_max = std::max(cm_max, cm_at(right));
+      scan_step(right);
+    } else {
+      --left;
+      cm_at(left) = cm_of(af, grid(left));
+      cm_min = std::min(cm_min, cm_at(left));
+      cm_max = std::max(cm_max, cm_at(left));
+      scan_step(left + 1);
+    }
   }
+  // In the order of angle, as a scan from -89 deg finds them.
+  std::sort(roots.begin(), roots.end(),
+            [](const Root& a, const Root& b) { return a.alpha < b.alpha; });
   const Root* best = nullptr;
   for (const Root& r : roots)
     if (r.stable && r.lift > 0.0 && (!best || std::abs(r.alpha) < std::abs(best->alpha))) best = &r;

@@ -2,6 +2,9 @@
 
 #include <gmock/gmock.h>
 
+#include <cmath>
+#include <limits>
+
 #include "support/test_support.hpp"
 
 namespace airplane::test {
@@ -44,6 +47,36 @@ TEST(Trim, PitchingMomentVanishesAtTheTrimAngle) {
   EXPECT_TRUE(near(pitching_moment_coefficient(af, t.alpha), 0.0, 0.0, 1e-14));
   EXPECT_GT(pitching_moment_coefficient(af, t.alpha - 0.01), 0.0);
   EXPECT_LT(pitching_moment_coefficient(af, t.alpha + 0.01), 0.0);
+}
+
+// trim() scans outwards from 0 deg and stops at the first qualifying root: its angle is, to
+// the bit, the one a scan of the whole range from -89 deg finds (the same 0.25 deg grid and
+// Brent brackets; the stable, positive-lift root nearest 0 deg), for both aerodynamics.
+TEST(Trim, TheOutwardScanFindsTheRootOfTheWholeRange) {
+  for (const char* name : {"cessna150", "cessna150-elliptic", "cessna150-triangular"})
+    for (AeroModel model : {AeroModel::strip, AeroModel::vortex_lattice}) {
+      AirframeSpec spec = bundled(name);
+      spec.aerodynamics = model;
+      const Airframe af = compile(spec);
+      const auto cm = [&](double a) { return pitching_moment_coefficient(af, a); };
+      const auto lift = [&](double a) {
+        const Wrench w = aero_wrench(af, Vec3(std::cos(a), 0.0, std::sin(a)), Vec3::Zero(), 2.0);
+        return w.F_b.x() * std::sin(a) - w.F_b.z() * std::cos(a);
+      };
+      const double deg = units::deg, step = 0.25 * deg, lo = -89.0 * deg;
+      double best = std::numeric_limits<double>::quiet_NaN();
+      double a0 = lo, c0 = cm(a0);
+      for (int i = 1; i <= 712; ++i) {
+        const double a1 = lo + i * step, c1 = cm(a1);
+        if ((c0 > 0.0) != (c1 > 0.0)) {
+          const double a = find_root(cm, a0, a1, c0, c1);
+          if (c1 < c0 && lift(a) > 0.0 && !(std::abs(a) >= std::abs(best))) best = a;
+        }
+        a0 = a1;
+        c0 = c1;
+      }
+      EXPECT_EQ(trim(af, test_altitude_m).alpha, best) << name << " " << to_string(model);
+    }
 }
 
 TEST(Trim, CalibratedAirspeedHardlyDependsOnAltitude) {
