@@ -12,6 +12,7 @@ add_executable(airplane_tests
   unit/initial_file_test.cpp
   unit/integrate_test.cpp
   unit/json_test.cpp
+  unit/lattice_convergence_test.cpp
   unit/linearize_test.cpp
   unit/math_test.cpp
   unit/model_file_test.cpp

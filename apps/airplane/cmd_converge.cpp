@@ -1,4 +1,5 @@
-// airplane converge: the step-size study of the note's Table A1.
+// airplane converge: the step-size study of the note's Table A1, or with --lattice the vortex
+// lattice against its own size.
 
 #include <fmt/format.h>
 
@@ -14,9 +15,55 @@ struct Options {
   double altitude_ft = default_altitude_ft;
   double duration = 100.0;
   int threads = 0;
+  bool lattice = false;
+  std::vector<double> refinements = LatticeConvergenceOptions{}.refinements;
 };
 
+// "-2.4811 +- 4.1728i" or "-4.7589": a mode's eigenvalue, 1/s.
+std::string eigenvalue_text(const std::vector<Mode>& modes, const char* name) {
+  const Mode* m = mode_named(modes, name);
+  if (!m) return "-";
+  if (!m->oscillatory) return fmt::format("{:.5f}", m->eigenvalue.real());
+  return fmt::format("{:.4f} +- {:.4f}i", m->eigenvalue.real(), m->eigenvalue.imag());
+}
+
+int run_lattice(const Options& o) {
+  const LoadedModel m = load(o.model);
+  LatticeConvergenceOptions lo;
+  lo.refinements = o.refinements;
+  lo.altitude = o.altitude_ft * u::ft;
+  lo.threads = o.threads;
+  LatticeConvergence s;
+  {
+    Progress progress("converge: lattices", lo.refinements.size());
+    lo.done = [&](std::size_t n) { progress.update(n); };
+    s = lattice_convergence(m.spec, lo);
+  }
+  if (o.model.json) {
+    Json j = to_json(s);
+    j["model"] = m.airframe.name;
+    print_json(j);
+    return 0;
+  }
+  fmt::print(
+      "The vortex lattice against its size, {} (glide at {:.0f} ft; every surface's strips "
+      "and chordwise elements times the refinement)\n",
+      m.airframe.name, o.altitude_ft);
+  fmt::print("  {:>6} {:>8} {:>10} {:>10} {:>10} {:>20} {:>20} {:>9} {:>20} {:>9} {:>8}\n",
+             "refine", "vortices", "alpha, deg", "CL_a, /rad", "Cm_a, /rad", "short period, 1/s",
+             "phugoid, 1/s", "roll, 1/s", "dutch roll, 1/s", "spiral", "G0, deg");
+  for (const LatticeConvergenceRow& r : s.rows)
+    fmt::print(
+        "  {:>6g} {:>8} {:>10.4f} {:>10.4f} {:>10.4f} {:>20} {:>20} {:>9} {:>20} {:>9} {:>8.3f}\n",
+        r.refinement, r.vortices, r.trim.alpha / u::deg, r.trim.cl_alpha, r.trim.cm_alpha,
+        eigenvalue_text(r.modes, "short_period"), eigenvalue_text(r.modes, "phugoid"),
+        eigenvalue_text(r.modes, "roll"), eigenvalue_text(r.modes, "dutch_roll"),
+        eigenvalue_text(r.modes, "spiral"), r.neutral.dihedral / u::deg);
+  return 0;
+}
+
 int run(const Options& o) {
+  if (o.lattice) return run_lattice(o);
   const LoadedModel m = load(o.model);
   const TrimResult t = trim(m.airframe, o.altitude_ft * u::ft);
   ConvergenceOptions co;
@@ -48,14 +95,29 @@ int run(const Options& o) {
 
 void add_converge(CLI::App& app, Registry& r) {
   auto o = std::make_shared<Options>();
-  CLI::App* cmd = app.add_subcommand(
-      "converge", "the step-size study of the note's Table A1: omega at t = 100 s for "
-                  "several steps of each integrator, errors and observed orders");
+  CLI::App* cmd =
+      app.add_subcommand("converge",
+                         "the step-size study of the note's Table A1: omega at t = 100 s for "
+                         "several steps of each integrator, errors and observed orders; with "
+                         "--lattice, the vortex lattice against its size");
   add_model_options(cmd, o->model);
   add_altitude_option(cmd, o->altitude_ft);
-  cmd->add_option("--duration", o->duration, "flight time, s (default 100)")
-      ->check(CLI::PositiveNumber);
+  CLI::Option* duration = cmd->add_option("--duration", o->duration, "flight time, s (default 100)")
+                              ->check(CLI::PositiveNumber);
   add_threads_option(cmd, o->threads);
+  CLI::Option* lattice = cmd->add_flag(
+      "--lattice", o->lattice,
+      "instead: trim alpha, CL_alpha, Cm_alpha, the five modes and the neutral dihedral of the "
+      "vortex lattice (whatever --aero says) for every surface's lattice_strips and "
+      "lattice_chordwise times each --refinements factor (docs/vortex-lattice.md)");
+  lattice->excludes(duration);
+  lattice->excludes(cmd->get_option("--aero"));
+  cmd->add_option("--refinements", o->refinements,
+                  "with --lattice: the factors on the lattice's size, comma-separated (default "
+                  "0.5,1,1.5,2,3)")
+      ->delimiter(',')
+      ->check(number_above(0.0, true))
+      ->needs(lattice);
   r.add(cmd, [o] { return run(*o); });
 }
 

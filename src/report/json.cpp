@@ -245,6 +245,26 @@ Json to_json(const ConvergenceStudy& s) {
           {"order", {{"euler", s.order_euler}, {"rk4", s.order_rk4}, {"rk4_pairs", s.rk4_orders}}}};
 }
 
+Json to_json(const LatticeConvergence& s) {
+  Json rows = Json::array();
+  for (const LatticeConvergenceRow& r : s.rows) {
+    Json modes = Json::array();
+    for (const Mode& m : r.modes) modes.push_back(to_json(m, false));
+    Json row = {{"refinement", r.refinement},
+                {"vortices", r.vortices},
+                {"strips", r.strips},
+                {"alpha_deg", r.trim.alpha / u::deg},
+                {"cl_alpha_per_rad", r.trim.cl_alpha},
+                {"cm_alpha_per_rad", r.trim.cm_alpha},
+                {"neutral_dihedral_deg", r.neutral.dihedral / u::deg}};
+    if (!r.neutral.found) row["neutral_dihedral_note"] = r.neutral.message;
+    row["trim"] = to_json(r.trim);
+    row["modes"] = std::move(modes);
+    rows.push_back(std::move(row));
+  }
+  return {{"altitude_ft", s.altitude / u::ft}, {"rows", std::move(rows)}};
+}
+
 Json to_json(const PlanformResult& p, const PlanformResult& reference) {
   return {{"model", p.model},
           {"planform", to_string(p.planform)},

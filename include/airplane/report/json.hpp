@@ -47,6 +47,10 @@ Json to_json(const RuleReport& r);
 /// duration_s, rows [{integrator, dt_s, tolerance, p_rad_s, q_rad_s, r_rad_s, p_error, ...,
 /// p_percent, ..., steps, evaluations, reference}], order {euler, rk4, rk4_pairs}.
 Json to_json(const ConvergenceStudy& s);
+/// The lattice-size study: altitude_ft, rows [{refinement, vortices, strips, alpha_deg,
+/// cl_alpha_per_rad, cm_alpha_per_rad, neutral_dihedral_deg (null with neutral_dihedral_note
+/// when not found), trim, modes (without eigenvectors)}].
+Json to_json(const LatticeConvergence& s);
 /// One model of Section IV: model, planform, kappa_exact, kappa_model, gamma0_rule_deg,
 /// gamma0_rule_model_kappa_deg, gamma0_simulated_deg and the ratios to `reference` (the
 /// first model of the study): ratio_simulated, ratio_kappa_exact, ratio_kappa_model.

@@ -1,0 +1,80 @@
+#include "airplane/study/lattice_convergence.hpp"
+
+#include <gmock/gmock.h>
+
+#include <cmath>
+#include <functional>
+#include <string>
+
+#include "support/test_support.hpp"
+
+namespace airplane::test {
+using ::testing::HasSubstr;
+
+TEST(LatticeConvergence, RefinementScalesEveryLatticeCountAndChoosesTheLattice) {
+  const AirframeSpec s = bundled();
+  ASSERT_EQ(s.aerodynamics, AeroModel::strip);
+  const AirframeSpec r = with_lattice_refinement(s, 2.0);
+  EXPECT_EQ(r.aerodynamics, AeroModel::vortex_lattice);
+  for (std::size_t i = 0; i < s.surfaces.size(); ++i) {
+    EXPECT_EQ(r.surfaces[i].lattice_strips, 2 * default_lattice_strips(s.surfaces[i]));
+    EXPECT_EQ(r.surfaces[i].lattice_chordwise, 2 * default_lattice_chordwise);
+    // The masses and the strip theory's panels stay as they are.
+    EXPECT_EQ(r.surfaces[i].strips, s.surfaces[i].strips);
+  }
+  // Counts round to the nearest whole number and never fall below one.
+  const AirframeSpec tiny = with_lattice_refinement(s, 0.01);
+  for (const SurfaceSpec& t : tiny.surfaces) {
+    EXPECT_EQ(t.lattice_strips, 1);
+    EXPECT_EQ(t.lattice_chordwise, 1);
+  }
+  EXPECT_EQ(compile(with_lattice_refinement(s, 1.0)).lattice->elements(), 160u);
+  for (double bad : {0.0, -1.0, std::nan("")}) {
+    try {
+      with_lattice_refinement(s, bad);
+      ADD_FAILURE() << bad;
+    } catch (const InputError& e) {
+      EXPECT_THAT(e.what(), HasSubstr("expected a finite factor > 0"));
+    }
+  }
+}
+
+// Halving the lattice's element size twice: the second change of each converging quantity is
+// smaller than the first (trim alpha, lift and moment slopes, the longitudinal modes and the
+// roll). The neutral dihedral, the dutch roll and the spiral are not held to it: the fin's
+// control points lie near the wing's and the tail's root trailing legs, and they jump with the
+// fin's strip count (docs/vortex-lattice.md, "Convergence with the lattice's size").
+TEST(LatticeConvergence, DifferencesShrinkWithRefinement) {
+  LatticeConvergenceOptions o;
+  o.refinements = {0.5, 1.0, 2.0};
+  o.altitude = test_altitude_m;
+  o.threads = 2;
+  const LatticeConvergence c = lattice_convergence(bundled(), o);
+  ASSERT_EQ(c.rows.size(), 3u);
+  EXPECT_LT(c.rows[0].vortices, c.rows[1].vortices);
+  EXPECT_LT(c.rows[1].vortices, c.rows[2].vortices);
+  const auto mode = [](const LatticeConvergenceRow& r, const char* name) {
+    const Mode* m = mode_named(r.modes, name);
+    EXPECT_NE(m, nullptr) << name;
+    return m ? m->eigenvalue : std::complex<double>(NAN, NAN);
+  };
+  const std::vector<std::pair<std::string, std::function<double(const LatticeConvergenceRow&)>>>
+      quantities = {
+          {"alpha", [](const LatticeConvergenceRow& r) { return r.trim.alpha; }},
+          {"cl_alpha", [](const LatticeConvergenceRow& r) { return r.trim.cl_alpha; }},
+          {"cm_alpha", [](const LatticeConvergenceRow& r) { return r.trim.cm_alpha; }},
+          {"short period re", [&](const auto& r) { return mode(r, "short_period").real(); }},
+          {"short period im", [&](const auto& r) { return mode(r, "short_period").imag(); }},
+          {"phugoid im", [&](const auto& r) { return mode(r, "phugoid").imag(); }},
+          {"roll", [&](const auto& r) { return mode(r, "roll").real(); }},
+      };
+  for (const auto& [name, f] : quantities) {
+    const double d1 = std::abs(f(c.rows[1]) - f(c.rows[0]));
+    const double d2 = std::abs(f(c.rows[2]) - f(c.rows[1]));
+    EXPECT_LT(d2, d1) << name << ": " << f(c.rows[0]) << ", " << f(c.rows[1]) << ", "
+                      << f(c.rows[2]);
+  }
+  for (const LatticeConvergenceRow& r : c.rows) EXPECT_TRUE(r.neutral.found) << r.refinement;
+}
+
+}  // namespace airplane::test
