@@ -3,6 +3,7 @@
 //       --benchmark_report_aggregates_only=true
 // Figures are medians of the repetitions.
 
+#include <future>
 #include <thread>
 #include <vector>
 
@@ -158,6 +159,43 @@ void BM_Sweep9(benchmark::State& st) {
   for (auto _ : st) benchmark::DoNotOptimize(run_cases(s, cases, values, StudyOptions{}, static_cast<int>(st.range(0))));
 }
 BENCHMARK(BM_Sweep9)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The 9-case sweep with the vortex lattice (default lattice, 160 vortices): the cases
+// (trim, linearise, fly 100 s each) on 1 and 2 threads, and the whole of `airplane sweep
+// --aero vortex-lattice`: the cases and the neutral dihedral's search beside them.
+AirframeSpec lattice_spec() {
+  AirframeSpec s = read_model(resolve_model("cessna150"));
+  s.aerodynamics = AeroModel::vortex_lattice;
+  return s;
+}
+std::vector<std::vector<SpecEdit>> dihedral_cases(const AirframeSpec& s) {
+  std::vector<std::vector<SpecEdit>> cases;
+  for (int g = 0; g <= 8; ++g) cases.push_back(dihedral_edits(s, g * units::deg, {"bench"}));
+  return cases;
+}
+void BM_LatticeSweep9(benchmark::State& st) {
+  const AirframeSpec s = lattice_spec();
+  const auto cases = dihedral_cases(s);
+  const std::vector<double> values = {0, 1, 2, 3, 4, 5, 6, 7, 8};
+  for (auto _ : st)
+    benchmark::DoNotOptimize(
+        run_cases(s, cases, values, StudyOptions{}, static_cast<int>(st.range(0))));
+}
+BENCHMARK(BM_LatticeSweep9)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_LatticeSweep9AndNeutralDihedral(benchmark::State& st) {
+  const AirframeSpec s = lattice_spec();
+  const auto cases = dihedral_cases(s);
+  const std::vector<double> values = {0, 1, 2, 3, 4, 5, 6, 7, 8};
+  for (auto _ : st) {
+    auto beside = std::async(std::launch::async, [&] {
+      return neutral_dihedral(s, 0.0, 8.0 * units::deg, 5000.0 * units::ft);
+    });
+    benchmark::DoNotOptimize(run_cases(s, cases, values, StudyOptions{}, 2));
+    benchmark::DoNotOptimize(beside.get());
+  }
+}
+BENCHMARK(BM_LatticeSweep9AndNeutralDihedral)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // Reading and checking the bundled model file into a spec: what every evaluation of a
 // neutral-dihedral search cost when studies re-parsed the model's text for each configuration.

@@ -288,6 +288,45 @@ VortexLattice build_lattice(const std::vector<LatticeSurface>& surfaces,
     L.element_u.row(3 * k + 1) = C1H.row(k);
     L.element_u.row(3 * k + 2) = C2H.row(k);
   }
+  // The element loop of evaluate() for the linear lattice, summed once into quadratic forms.
+  // With g = (Gamma, v_1, v_2) = E_k x (E_k the element's three rows of element_x) and the
+  // air's velocity -(v_b + omega x r) = -P(r) x, P(r) = [I, -[r]x], each load
+  //   F_k = Gamma (l x P(r_k) x + v_1 (t1 x l) + v_2 (t2 x l)),  M_k = r_k x F_k,
+  // and the trailing legs' parts on the surface, Gamma (leg x P(r_leg) x) at r_leg, is
+  // (e_0 . x) times a linear form of x: component i is x^T (e_0 b_i^T) x.
+  const auto P = [&](const Vec3& r) {
+    Eigen::Matrix<double, 3, 6> m;
+    m << Mat3::Identity(), -skew(r);
+    return m;
+  };
+  for (std::size_t i = 0; i < 3; ++i) {
+    L.force_x[i].setZero();
+    L.moment_x[i].setZero();
+  }
+  for (Index k = 0; k < N; ++k) {
+    const std::size_t kk = static_cast<std::size_t>(k);
+    const Eigen::Matrix<double, 6, 1> e0 = L.element_x.row(3 * k).transpose();
+    const Eigen::Matrix<double, 1, 6> e1 = L.element_x.row(3 * k + 1);
+    const Eigen::Matrix<double, 1, 6> e2 = L.element_x.row(3 * k + 2);
+    // Rows b_i of the linear factor of F and M (3 x 6 each).
+    const auto add = [&](const Vec3& r, const Eigen::Matrix<double, 3, 6>& B) {
+      const Eigen::Matrix<double, 3, 6> BM = skew(r) * B;
+      for (std::size_t i = 0; i < 3; ++i) {
+        L.force_x[i].noalias() += e0 * B.row(static_cast<Index>(i));
+        L.moment_x[i].noalias() += e0 * BM.row(static_cast<Index>(i));
+      }
+    };
+    const Vec3& r = L.mid_b[kk];
+    const Eigen::Matrix<double, 3, 6> Bk = skew(L.leg_b[kk]) * P(r);
+    // The induced parts: v_1 (t1 x l) + v_2 (t2 x l) = (t1 x l) e1 x + (t2 x l) e2 x.
+    add(r, Bk + L.t1_leg_b[kk] * e1 + L.t2_leg_b[kk] * e2);
+    add(L.surface_mid_a_b[kk], skew(L.surface_leg_a_b[kk]) * P(L.surface_mid_a_b[kk]));
+    add(L.surface_mid_b_b[kk], skew(L.surface_leg_b_b[kk]) * P(L.surface_mid_b_b[kk]));
+  }
+  for (std::size_t i = 0; i < 3; ++i) {
+    L.force_x[i] = (0.5 * (L.force_x[i] + L.force_x[i].transpose())).eval();
+    L.moment_x[i] = (0.5 * (L.moment_x[i] + L.moment_x[i].transpose())).eval();
+  }
   L.strip_x = Eigen::MatrixXd::Zero(S, 6);
   L.strip_u = Eigen::MatrixXd::Zero(S, S);
   for (Index k = 0; k < N; ++k) {
@@ -319,6 +358,8 @@ struct StripState {
   double* gamma;  // strip circulation, m^2/s
   double* cl;     // lattice section lift
   double* alpha;  // effective angle, rad
+  double* cd;     // the section's drag and moment coefficients at alpha
+  double* cm;
 };
 
 int decamber(const VortexLattice& L, const std::vector<AirfoilTable>& airfoils,
@@ -337,10 +378,11 @@ int decamber(const VortexLattice& L, const std::vector<AirfoilTable>& airfoils,
       const double V = st.V[jj];
       st.cl[jj] = V > 0.0 ? 2.0 * st.gamma[jj] / (V * L.strip_chord[jj]) : 0.0;
       st.alpha[jj] = L.strip_alpha0[jj] + st.delta[jj] + st.cl[jj] / L.strip_slope[jj];
-      const double r = section(airfoils[static_cast<std::size_t>(L.strip_airfoil[jj])],
-                               L.strip_opposed[jj], st.alpha[jj])
-                           .cl -
-                       st.cl[jj];
+      const AirfoilCoefficients c = section(airfoils[static_cast<std::size_t>(L.strip_airfoil[jj])],
+                                            L.strip_opposed[jj], st.alpha[jj]);
+      st.cd[jj] = c.cd;  // kept for the profile drag and moment at the final alpha
+      st.cm[jj] = c.cm;
+      const double r = c.cl - st.cl[jj];
       worst = std::max(worst, std::abs(r));
       st.u[jj] = r;  // the residual, for the step below
     }
@@ -397,8 +439,9 @@ void evaluate(const VortexLattice& L, const std::vector<AirfoilTable>& airfoils,
   if (S == 0) return;
   Eigen::Matrix<double, 6, 1> x;
   x << v_b, omega_b;
-  std::array<double, max_lattice_strips> V, delta, u, gamma, cl, alpha;
-  const StripState st{V.data(), delta.data(), u.data(), gamma.data(), cl.data(), alpha.data()};
+  std::array<double, max_lattice_strips> V, delta, u, gamma, cl, alpha, cd, cm;
+  const StripState st{V.data(),  delta.data(), u.data(),  gamma.data(),
+                      cl.data(), alpha.data(), cd.data(), cm.data()};
   // Each strip's in-plane speed at its reference point, from the free stream and rotation.
   for (Index j = 0; j < S; ++j) {
     const std::size_t jj = static_cast<std::size_t>(j);
@@ -415,7 +458,15 @@ void evaluate(const VortexLattice& L, const std::vector<AirfoilTable>& airfoils,
   const Index N = static_cast<Index>(L.elements());
   const Eigen::Map<const Eigen::VectorXd> uv(u.data(), S);
   Vec3 F = Vec3::Zero(), M = Vec3::Zero();
-  for (Index k = 0; k < N; ++k) {
+  // The linear lattice's loads are the quadratic forms build_lattice() summed; the element
+  // loop runs when the strips are decambered or the detail is asked for.
+  const bool summed = iterations == 0 && !solution;
+  if (summed)
+    for (std::size_t i = 0; i < 3; ++i) {
+      F(static_cast<Index>(i)) = x.dot(L.force_x[i] * x);
+      M(static_cast<Index>(i)) = x.dot(L.moment_x[i] * x);
+    }
+  for (Index k = 0; k < (summed ? 0 : N); ++k) {
     const std::size_t kk = static_cast<std::size_t>(k);
     Vec3 g = L.element_x.middleRows<3>(3 * k) * x;
     if (iterations > 0) g.noalias() += L.element_u.middleRows(3 * k, 3) * uv;
@@ -446,8 +497,7 @@ void evaluate(const VortexLattice& L, const std::vector<AirfoilTable>& airfoils,
   // strip's quarter chord: the strip theory's drag and moment terms (docs/equations.md).
   for (Index j = 0; j < S; ++j) {
     const std::size_t jj = static_cast<std::size_t>(j);
-    const AirfoilCoefficients c = section(airfoils[static_cast<std::size_t>(L.strip_airfoil[jj])],
-                                          L.strip_opposed[jj], alpha[jj]);
+    const AirfoilCoefficients c{0.0, cd[jj], cm[jj]};  // the table's at alpha (decamber())
     const Vec3& r = L.strip_r_b[jj];
     const Vec3 v = v_b + omega_b.cross(r);
     const double uc = v.dot(L.strip_chord_b[jj]), un = v.dot(L.strip_normal_b[jj]);

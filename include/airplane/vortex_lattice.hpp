@@ -20,6 +20,7 @@
 /// nothing.
 
 #include <Eigen/Core>
+#include <array>
 #include <vector>
 
 #include "airplane/airfoil.hpp"
@@ -76,6 +77,11 @@ struct VortexLattice {
   /// (3N x 6) and per unit decambering velocity u_j of each strip (3N x S). Row-major.
   Eigen::Matrix<double, Eigen::Dynamic, 6, Eigen::RowMajor> element_x;
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> element_u;
+  /// The Kutta-Joukowski loads of the linear lattice (every strip's decambering zero) as
+  /// quadratic forms of x = (v_b, omega_b): per unit air density, component i of the force
+  /// (N) is x^T force_x[i] x and of the moment about the CG (N m) x^T moment_x[i] x; the
+  /// matrices are symmetric. They sum what the element loop sums, once, at build_lattice().
+  std::array<Eigen::Matrix<double, 6, 6>, 3> force_x, moment_x;
   /// Per strip: the sum of its elements' circulations, per unit x (S x 6) and per unit u (S x S).
   Eigen::Matrix<double, Eigen::Dynamic, 6, Eigen::RowMajor> strip_x;
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> strip_u;

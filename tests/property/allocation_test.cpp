@@ -74,6 +74,29 @@ TEST(AllocationProperty, TheStepLoopAllocatesNothing) {
   }
 }
 
+// The vortex lattice's step allocates nothing either: its evaluation works on the stack and,
+// past stall, in the decambering Newton step's matrices, sized once per thread. Flown from the
+// glide with 1 deg of sideslip (attached flow) and from 20 deg of angle of attack with a pitch
+// rate (stalled strips, every evaluation decambered).
+TEST(AllocationProperty, TheLatticeStepAllocatesNothing) {
+  AirframeSpec spec = bundled();
+  spec.aerodynamics = AeroModel::vortex_lattice;
+  const Airframe af = compile(spec);
+  const TrimResult t = trim(af, test_altitude_m);
+  State stalled = t.state;
+  const double a = 20.0 * units::deg;
+  stalled.v_b = t.tas * Vec3(std::cos(a), 0.0, std::sin(a));
+  stalled.omega_b = Vec3(0.05, 0.2, -0.05);
+  const LatticeSolution s =
+      lattice_solution(*af.lattice, af.airfoils, stalled.v_b, stalled.omega_b, 1.0);
+  ASSERT_GT(s.iterations, 0);  // the stalled start is decambered
+  for (const State& x0 : {with_sideslip(t, 1.0 * units::deg), stalled})
+    for (Method m : {Method::euler, Method::rk4}) {
+      const long long small = allocations_of(af, x0, m, 10, nullptr);
+      EXPECT_EQ(allocations_of(af, x0, m, 1000, nullptr), small) << to_string(m);
+    }
+}
+
 }  // namespace airplane::test
 
 namespace airplane::test {
