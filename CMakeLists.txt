@@ -50,6 +50,7 @@ add_library(airplane_lib
   src/spec_edit.cpp
   src/study/cases.cpp
   src/study/convergence.cpp
+  src/study/induced_flow.cpp
   src/study/lattice_convergence.cpp
   src/study/neutral_dihedral.cpp
   src/study/planforms.cpp

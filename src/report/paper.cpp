@@ -5,7 +5,11 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <complex>
+#include <map>
 #include <optional>
+#include <regex>
+#include <sstream>
 #include <utility>
 #include <variant>
 
@@ -621,6 +625,154 @@ void step_size_section(Page& page, const NoteReproduction& r) {
            below == 3 ? "our ω_y at 100 s is small (our spiral is slower and shallower)" : "");
 }
 
+// Every "Name = number" of an AVL listing stored with the report (its first value of a name).
+std::map<std::string, double> avl_listing(const std::string& name) {
+  const std::string text = read_report_template(name);
+  std::map<std::string, double> out;
+  const std::regex re(R"(([A-Za-z][A-Za-z0-9']*)\s*=\s*(-?[0-9.]+(?:[Ee][-+]?[0-9]+)?))");
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), re); it != std::sregex_iterator();
+       ++it)
+    out.emplace((*it)[1], std::stod((*it)[2]));
+  return out;
+}
+
+// AVL's eigenvalues (its MODE listing: "case re im" rows), each oscillation once (imag >= 0).
+std::vector<std::complex<double>> avl_eigenvalues(const std::string& name) {
+  std::istringstream in(read_report_template(name));
+  std::vector<std::complex<double>> out;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream row(line);
+    int c;
+    double re, im;
+    if (row >> c >> re >> im && im >= 0.0) out.emplace_back(re, im);
+  }
+  return out;
+}
+
+// AVL's modes named as ours are on this airframe: of the real roots the fastest is the roll,
+// the one nearest zero the spiral; of the oscillations the fastest the short period, the
+// slowest the phugoid, the one between the dutch roll.
+std::map<std::string, std::complex<double>> avl_modes(std::vector<std::complex<double>> ev) {
+  std::map<std::string, std::complex<double>> out;
+  std::vector<std::complex<double>> real, osc;
+  for (const auto& e : ev) (e.imag() > 0.0 ? osc : real).push_back(e);
+  const auto by_size = [](const auto& a, const auto& b) { return std::abs(a) < std::abs(b); };
+  std::sort(real.begin(), real.end(), by_size);
+  std::sort(osc.begin(), osc.end(), by_size);
+  if (real.size() == 2) out["spiral"] = real[0], out["roll"] = real[1];
+  if (osc.size() == 3)
+    out["phugoid"] = osc[0], out["dutch_roll"] = osc[1], out["short_period"] = osc[2];
+  return out;
+}
+
+std::string eigenvalue_text(std::complex<double> e) {
+  if (!std::isfinite(e.real())) return "–";
+  if (e.imag() == 0.0) return fmt::format("{:.4f}", e.real());
+  return fmt::format("{:.4f} ± {:.4f}i", e.real(), e.imag());
+}
+
+// Beyond the note: the same airframe with induced flow (study/induced_flow.hpp) beside strip
+// theory and AVL's stored run (report/templates/avl-*.txt, tests/data/avl/README.md).
+void induced_flow_section(Page& page, const NoteReproduction& r) {
+  const InducedFlow& f = r.induced;
+  // AVL's neutral dihedral: its spiral roots at 0 and 6 deg, linearly interpolated.
+  const auto avl0 = avl_modes(avl_eigenvalues("avl-G0-eig.txt"));
+  const auto avl6 = avl_modes(avl_eigenvalues("avl-G6-eig.txt"));
+  double avl_gamma0 = NAN;
+  if (avl0.count("spiral") && avl6.count("spiral")) {
+    const double s0 = avl0.at("spiral").real(), s6 = avl6.at("spiral").real();
+    avl_gamma0 = 6.0 * s0 / (s0 - s6);
+  }
+  Table g{"induced-gamma0",
+          "Neutral dihedral Γ0 with induced flow: strip theory, the vortex lattice, the rule",
+          {"model", "planform", "κ ratio", "Γ0 strip theory, deg", "Γ0 vortex lattice, deg",
+           "Γ0 rule, deg", "strip ratio", "lattice ratio"},
+          {}};
+  const std::size_t n = std::min(f.strip_planforms.size(), f.lattice_planforms.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    const PlanformResult& s = f.strip_planforms[i];
+    const PlanformResult& l = f.lattice_planforms[i];
+    g.rows.push_back({s.model, std::string(to_string(s.planform)),
+                      s.kappa_exact / f.strip_planforms.front().kappa_exact,
+                      s.neutral.dihedral / u::deg, l.neutral.dihedral / u::deg,
+                      s.gamma0_rule / u::deg,
+                      s.neutral.dihedral / f.strip_planforms.front().neutral.dihedral,
+                      l.neutral.dihedral / f.lattice_planforms.front().neutral.dihedral});
+  }
+  page.table(g, 4);
+
+  const std::map<std::string, double> st = avl_listing("avl-G0-st.txt");
+  const auto avl = [&](const char* key) { return st.count(key) ? st.at(key) : NAN; };
+  Table d{"induced-derivatives",
+          "Stability-axis derivatives at the glide, Γ = 0 (per rad, per pb/2V, rb/2V)",
+          {"derivative", "strip theory", "vortex lattice", "AVL 3.32", "lattice / AVL"},
+          {}};
+  const StabilityDerivatives& a = f.strip;
+  const StabilityDerivatives& b = f.lattice;
+  const std::pair<const char*, std::array<double, 3>> rows[] = {
+      {"C_L_α", {a.CL_alpha, b.CL_alpha, avl("CLa")}},
+      {"C_m_α", {a.Cm_alpha, b.Cm_alpha, avl("Cma")}},
+      {"C_Y_β", {a.CY_beta, b.CY_beta, avl("CYb")}},
+      {"C_l_β", {a.Cl_beta, b.Cl_beta, avl("Clb")}},
+      {"C_n_β", {a.Cn_beta, b.Cn_beta, avl("Cnb")}},
+      {"C_l_p", {a.Cl_p, b.Cl_p, avl("Clp")}},
+      {"C_n_p", {a.Cn_p, b.Cn_p, avl("Cnp")}},
+      {"C_l_r", {a.Cl_r, b.Cl_r, avl("Clr")}},
+      {"C_n_r", {a.Cn_r, b.Cn_r, avl("Cnr")}}};
+  for (const auto& [name, v] : rows)
+    d.rows.push_back({std::string(name), v[0], v[1], v[2], v[1] / v[2]});
+  page.table(d, 4);
+
+  Table m{"induced-modes",
+          "Modes of the linearised glide, Γ = 0 (eigenvalues, 1/s)",
+          {"mode", "strip theory", "vortex lattice", "AVL 3.32"},
+          {}};
+  const auto ours = [](const std::vector<Mode>& modes, const char* name) {
+    const Mode* x = mode_named(modes, name);
+    return eigenvalue_text(x ? x->eigenvalue : std::complex<double>(NAN, NAN));
+  };
+  for (const char* name : {"short_period", "phugoid", "roll", "dutch_roll", "spiral"})
+    m.rows.push_back(
+        {std::string(name), ours(f.strip_modes, name), ours(f.lattice_modes, name),
+         eigenvalue_text(avl0.count(name) ? avl0.at(name) : std::complex<double>(NAN, NAN))});
+  page.table(m, 5);
+
+  Table c{"induced-chain",
+          "The steady-turn criterion's Γ0 as strip theory's derivatives are replaced by the "
+          "lattice's, one group at a time",
+          {"step", "replaced by the lattice's", "Γ0, deg", "change, deg"},
+          {}};
+  double previous = NAN;
+  for (std::size_t i = 0; i < f.chain.size(); ++i) {
+    const double g0 = f.chain[i].gamma0 / u::deg;
+    c.rows.push_back(
+        {static_cast<double>(i), f.chain[i].change, g0, i == 0 ? Cell(none) : Cell(g0 - previous)});
+    previous = g0;
+  }
+  page.table(c, 4);
+
+  // The words: the largest single change of the chain, and the three Γ0s.
+  std::size_t largest = 0;
+  double most = 0.0;
+  for (std::size_t i = 1; i < f.chain.size(); ++i) {
+    const double change = std::abs(f.chain[i].gamma0 - f.chain[i - 1].gamma0);
+    if (change > most) most = change, largest = i;
+  }
+  page.set("induced_largest_change",
+           largest ? fmt::format("{} ({:+.2f}°)", f.chain[largest].change,
+                                 (f.chain[largest].gamma0 - f.chain[largest - 1].gamma0) / u::deg)
+                   : std::string("–"));
+  page.set("induced_gamma0_strip",
+           num(n ? f.strip_planforms.front().neutral.dihedral / u::deg : NAN, 2));
+  page.set("induced_gamma0_lattice",
+           num(n ? f.lattice_planforms.front().neutral.dihedral / u::deg : NAN, 2));
+  page.set("induced_gamma0_avl", num(avl_gamma0, 2));
+  page.set("induced_alpha_strip", num(f.strip_trim.alpha / u::deg, 2));
+  page.set("induced_alpha_lattice", num(f.lattice_trim.alpha / u::deg, 2));
+}
+
 // Sections with templates of their own, rendered in this order into the page's {{sections}}:
 // to add one, write its template (report/templates/NAME.html, installed beside index.html)
 // and a function that writes its files and gives its template's values, and list both here.
@@ -628,7 +780,8 @@ struct ExtraSection {
   const char* template_name;
   void (*fill)(Page& page, const NoteReproduction& r);
 };
-constexpr std::array<ExtraSection, 0> extra_sections{};
+constexpr std::array<ExtraSection, 1> extra_sections{
+    {{"induced-flow.html", &induced_flow_section}}};
 
 }  // namespace
 

@@ -67,6 +67,8 @@ NoteReproduction reproduce_note(const AirframeSpec& spec,
   co.cancel = o.cancel;
   r.convergence =
       convergence_study(r.airframe, with_sideslip(t0, so.sideslip), so.flight.duration, co);
+  stage("beyond the note: induced flow (the vortex lattice)");
+  r.induced = induced_flow(spec, planforms, o.altitude, o.threads);
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return r;
 }

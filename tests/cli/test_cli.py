@@ -340,3 +340,17 @@ def test_paper_writes_every_figure_and_table(tmp_path):
     for note_number in ["-1.9", "83", "6.9", "0.00254935", "0.01518767", "between 6 and 8"]:
         assert note_number in index
     assert not list(out.glob("*.tmp-*"))
+    # Beyond the note: the same airframe with induced flow, beside strip theory and AVL.
+    assert "Beyond the note: induced flow" in index
+    g0 = list(csv.DictReader(io.StringIO((out / "induced-gamma0.csv").read_text())))
+    assert [r["planform"] for r in g0] == ["rectangular", "elliptic", "triangular"]
+    assert float(g0[0]["Γ0 strip theory, deg"]) == pytest.approx(
+        summary["neutral_dihedral_deg"], abs=1e-6)
+    lattice = run_json("planforms", "--aero", "vortex-lattice")["planforms"]
+    for row, p in zip(g0, lattice):
+        assert float(row["Γ0 vortex lattice, deg"]) == pytest.approx(p["gamma0_simulated_deg"],
+                                                                     rel=1e-6)
+    derivatives = (out / "induced-derivatives.csv").read_text()
+    assert "C_n_β" in derivatives and "0.060041" in derivatives  # AVL's, as stored
+    chain = (out / "induced-chain.csv").read_text().splitlines()
+    assert len(chain) == 7  # header, strip theory and five replacements

@@ -67,40 +67,6 @@ Airframe lattice_airframe(double dihedral_deg, int scale_num = 1, int scale_den 
   return compile(spec);
 }
 
-struct Derivatives {
-  double CLa, Cma, CYb, Clb, Cnb, Clp, Cnp, Clr, Cnr;
-};
-
-// Stability-axis derivatives by central differences of the aerodynamic wrench about the
-// trimmed alpha (x_s along the flight path's projection on the plane of symmetry, z_s down).
-Derivatives stability_derivatives(const Airframe& af, const TrimResult& t) {
-  const double rho = t.q * 2.0 / (t.tas * t.tas), V = t.tas;
-  const double S = af.reference_area, b = af.reference_span, c = af.reference_chord;
-  const double q = 0.5 * rho * V * V;
-  const auto coefficients = [&](double alpha, double beta, double p_hat, double r_hat) {
-    const Vec3 xs(std::cos(alpha), 0, std::sin(alpha)), zs(-std::sin(alpha), 0, std::cos(alpha));
-    const Vec3 v = V * (std::cos(beta) * xs + std::sin(beta) * Vec3::UnitY());
-    const double a0 = t.alpha;  // rates about the trim's stability axes
-    const Vec3 xs0(std::cos(a0), 0, std::sin(a0)), zs0(-std::sin(a0), 0, std::cos(a0));
-    const Vec3 omega = (2 * V / b) * (p_hat * xs0 + r_hat * zs0);
-    const Wrench w = aero_wrench(af, v, omega, rho);
-    struct C {
-      double CL, CY, Cl, Cm, Cn;
-    };
-    return C{-w.F_b.dot(zs) / (q * S), w.F_b.y() / (q * S), w.M_b.dot(xs0) / (q * S * b),
-             w.M_b.y() / (q * S * c), w.M_b.dot(zs0) / (q * S * b)};
-  };
-  const double h = 1e-5, a = t.alpha;
-  const auto ap = coefficients(a + h, 0, 0, 0), am = coefficients(a - h, 0, 0, 0);
-  const auto bp = coefficients(a, h, 0, 0), bm = coefficients(a, -h, 0, 0);
-  const auto pp = coefficients(a, 0, h, 0), pm = coefficients(a, 0, -h, 0);
-  const auto rp = coefficients(a, 0, 0, h), rm = coefficients(a, 0, 0, -h);
-  const double k = 1.0 / (2 * h);
-  return {(ap.CL - am.CL) * k, (ap.Cm - am.Cm) * k, (bp.CY - bm.CY) * k,
-          (bp.Cl - bm.Cl) * k, (bp.Cn - bm.Cn) * k, (pp.Cl - pm.Cl) * k,
-          (pp.Cn - pm.Cn) * k, (rp.Cl - rm.Cl) * k, (rp.Cn - rm.Cn) * k};
-}
-
 // Stability-axis derivatives at the trimmed glide, dihedral 0, against AVL's ST. Tolerances:
 // the lattice and AVL's differ where docs/vortex-lattice.md says (AVL clusters its strips at
 // the wing root too, lays the sections flat and turns only the normals by the incidence, and
@@ -109,20 +75,21 @@ Derivatives stability_derivatives(const Airframe& af, const TrimResult& t) {
 TEST(AvlReference, StabilityDerivativesAtTheGlide) {
   const Airframe af = lattice_airframe(0.0);
   const TrimResult t = trim(af, 5000 * units::ft);
-  const Derivatives d = stability_derivatives(af, t);
+  // The library's (study/induced_flow.hpp), as the paper's table uses them.
+  const StabilityDerivatives d = stability_derivatives(af, t);
   const auto avl = avl_values("G0_fina_glide_st.txt");
   EXPECT_TRUE(near(t.alpha / units::deg, avl.at("Alpha"), 0.0, 0.1));
-  EXPECT_TRUE(near(d.CLa, avl.at("CLa"), 0.02));  // +1.4 %
-  EXPECT_TRUE(near(d.Cma, avl.at("Cma"), 0.02));  // -1.0 %
-  EXPECT_TRUE(near(d.CYb, avl.at("CYb"), 0.04));  // +2.3 %
-  EXPECT_TRUE(near(d.Clb, avl.at("Clb"), 0.02));  // -0.5 %
-  EXPECT_TRUE(near(d.Cnb, avl.at("Cnb"), 0.15));  // +12 %
-  EXPECT_TRUE(near(d.Clp, avl.at("Clp"), 0.06));  // +5.2 %
-  EXPECT_TRUE(near(d.Cnp, avl.at("Cnp"), 0.30));  // +25 %
-  EXPECT_TRUE(near(d.Clr, avl.at("Clr"), 0.06));  // +4.5 %
-  EXPECT_TRUE(near(d.Cnr, avl.at("Cnr"), 0.07));  // +5.2 %
+  EXPECT_TRUE(near(d.CL_alpha, avl.at("CLa"), 0.02));  // +1.4 %
+  EXPECT_TRUE(near(d.Cm_alpha, avl.at("Cma"), 0.02));  // -1.0 %
+  EXPECT_TRUE(near(d.CY_beta, avl.at("CYb"), 0.04));  // +2.3 %
+  EXPECT_TRUE(near(d.Cl_beta, avl.at("Clb"), 0.02));  // -0.5 %
+  EXPECT_TRUE(near(d.Cn_beta, avl.at("Cnb"), 0.15));  // +12 %
+  EXPECT_TRUE(near(d.Cl_p, avl.at("Clp"), 0.06));  // +5.2 %
+  EXPECT_TRUE(near(d.Cn_p, avl.at("Cnp"), 0.30));  // +25 %
+  EXPECT_TRUE(near(d.Cl_r, avl.at("Clr"), 0.06));  // +4.5 %
+  EXPECT_TRUE(near(d.Cn_r, avl.at("Cnr"), 0.07));  // +5.2 %
   // Strip theory's C_n_beta is 0.53, nine times AVL's: the lattice is the model that is close.
-  EXPECT_LT(std::abs(d.Cnb - avl.at("Cnb")), 0.1 * std::abs(0.53 - avl.at("Cnb")));
+  EXPECT_LT(std::abs(d.Cn_beta - avl.at("Cnb")), 0.1 * std::abs(0.53 - avl.at("Cnb")));
 }
 
 // The five modes of the linearised glide against AVL's eigenvalues (MODE).

@@ -15,6 +15,7 @@
 #include "airplane/spec.hpp"
 #include "airplane/study/cases.hpp"
 #include "airplane/study/convergence.hpp"
+#include "airplane/study/induced_flow.hpp"
 #include "airplane/study/neutral_dihedral.hpp"
 #include "airplane/study/planforms.hpp"
 #include "airplane/units.hpp"
@@ -50,6 +51,8 @@ struct NoteReproduction {
   double dihedral_effect = 0.0;
   std::vector<PlanformResult> planforms;  ///< Section IV; the first is the reference
   ConvergenceStudy convergence;           ///< Table A1, from the trim of Γ = 0 plus sideslip
+  /// Beyond the note: the model and the planforms with strip theory and the vortex lattice.
+  InducedFlow induced;
   double seconds = 0.0;                   ///< wall time of the whole computation
 
   /// The cases at Γ = 0 and 8 deg (Fig. 2 and 3).

@@ -1,0 +1,54 @@
+#pragma once
+/// @file study/induced_flow.hpp
+/// The note's question with induced flow (docs/vortex-lattice.md): one spec flown with strip
+/// theory and with the vortex lattice side by side. The neutral dihedral of the planforms,
+/// the stability derivatives and the modes at the glide, and which derivative moves the
+/// neutral dihedral by how much: the steady-turn criterion's root as strip theory's
+/// derivatives are replaced by the lattice's one group at a time.
+
+#include <string>
+#include <vector>
+
+#include "airplane/airframe.hpp"
+#include "airplane/modes.hpp"
+#include "airplane/study/planforms.hpp"
+#include "airplane/trim.hpp"
+#include "airplane/units.hpp"
+
+namespace airplane {
+
+/// Stability-axis derivatives of an airframe's aerodynamics about a trimmed glide, per rad
+/// and per p b/2V, r b/2V (AVL's ST listing's): central differences of the wrench about the
+/// trim's alpha, at zero sideslip and rates, the rates about the trim's stability axes.
+struct StabilityDerivatives {
+  double CL_alpha, Cm_alpha, CY_beta, Cl_beta, Cn_beta, Cl_p, Cn_p, Cl_r, Cn_r;
+};
+StabilityDerivatives stability_derivatives(const Airframe& airframe, const TrimResult& trim);
+
+/// One step of the chain from strip theory's neutral dihedral to the lattice's.
+struct InducedFlowStep {
+  std::string change;  ///< what of the lattice's replaces strip theory's, e.g. "N_beta, N_r"
+  double gamma0;       ///< rad, the steady-turn criterion's root after this step (NaN: none)
+};
+
+/// Both models of one spec (the spec's own aerodynamics choice is set aside).
+struct InducedFlow {
+  std::vector<PlanformResult> strip_planforms, lattice_planforms;  ///< the first: reference
+  TrimResult strip_trim, lattice_trim;        ///< the glide at the spec's own dihedral
+  StabilityDerivatives strip, lattice;        ///< at those glides
+  std::vector<Mode> strip_modes, lattice_modes;
+  /// The steady-turn criterion (rule.hpp) in coefficient form, each model's derivatives at
+  /// its own glide, from strip theory's (first) to the lattice's (last), replacing in turn
+  /// N_beta and N_r, L_beta, L_r, L_p and N_p, and the glide's pitch attitude.
+  std::vector<InducedFlowStep> chain;
+};
+
+/// Flies `spec` and `planforms` with both aerodynamics models (the lattice at each surface's
+/// lattice settings) at `altitude` (m), on `threads` threads (0: all cores). The chain's
+/// criterion is evaluated at -4 ... 12 deg of dihedral in 1 deg steps and its root found by
+/// linear interpolation there. Throws InputError for a spec that does not compile,
+/// RuntimeFailure for one that cannot be trimmed.
+InducedFlow induced_flow(const AirframeSpec& spec, const std::vector<AirframeSpec>& planforms,
+                         double altitude, int threads = 0);
+
+}  // namespace airplane
