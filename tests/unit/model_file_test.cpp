@@ -380,7 +380,9 @@ TEST(BundledModel, PlanformVariantsDifferOnlyInThePlanform) {
       EXPECT_EQ(a.strip_mass, b.strip_mass);
       EXPECT_EQ(a.incidence, b.incidence);
       EXPECT_EQ(a.strips, b.strips);
-      if (a.role != SurfaceRole::wing) EXPECT_EQ(a.planform, b.planform);
+      if (a.role != SurfaceRole::wing) {
+        EXPECT_EQ(a.planform, b.planform);
+      }
     }
     EXPECT_NE(v.surfaces[0].planform, base.surfaces[0].planform) << name;
   }
