@@ -309,11 +309,11 @@ VortexLattice build_lattice(const std::vector<LatticeSurface>& surfaces,
     const Eigen::Matrix<double, 1, 6> e1 = L.element_x.row(3 * k + 1);
     const Eigen::Matrix<double, 1, 6> e2 = L.element_x.row(3 * k + 2);
     // Rows b_i of the linear factor of F and M (3 x 6 each).
-    const auto add = [&](const Vec3& r, const Eigen::Matrix<double, 3, 6>& B) {
-      const Eigen::Matrix<double, 3, 6> BM = skew(r) * B;
+    const auto add = [&](const Vec3& r, const Eigen::Matrix<double, 3, 6>& lin) {
+      const Eigen::Matrix<double, 3, 6> lin_moment = skew(r) * lin;
       for (std::size_t i = 0; i < 3; ++i) {
-        L.force_x[i].noalias() += e0 * B.row(static_cast<Index>(i));
-        L.moment_x[i].noalias() += e0 * BM.row(static_cast<Index>(i));
+        L.force_x[i].noalias() += e0 * lin.row(static_cast<Index>(i));
+        L.moment_x[i].noalias() += e0 * lin_moment.row(static_cast<Index>(i));
       }
     };
     const Vec3& r = L.mid_b[kk];
