@@ -57,6 +57,7 @@ file(CREATE_LINK ${PROJECT_SOURCE_DIR}/models
 add_library(airplane_lib
   src/aero.cpp
   src/airfoil.cpp
+  src/airfoil_polar.cpp
   src/airframe.cpp
   src/atmosphere.cpp
   src/bundled_models.cpp

@@ -4,6 +4,7 @@ include(GoogleTest)
 add_executable(airplane_tests
   unit/aero_test.cpp
   unit/airfoil_file_test.cpp
+  unit/airfoil_polar_test.cpp
   unit/airfoil_test.cpp
   unit/airframe_test.cpp
   unit/atomic_file_test.cpp
@@ -54,6 +55,9 @@ gtest_discover_tests(airplane_allocation_tests DISCOVERY_TIMEOUT 60)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME airfoil_table_is_generated
          COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/make_airfoil_table.py --check)
+# So is the example's illustrative polar (examples/airfoils).
+add_test(NAME example_polar_is_generated
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/make_example_polar.py --check)
 
 # The command line, end to end (pytest).
 add_test(NAME cli

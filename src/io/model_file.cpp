@@ -8,7 +8,9 @@
 #include <cmath>
 #include <map>
 #include <memory>
+#include <numbers>
 
+#include "airplane/airfoil_polar.hpp"
 #include "airplane/io/airfoil_file.hpp"
 #include "airplane/io/overrides.hpp"
 #include "airplane/io/text_file.hpp"
@@ -227,29 +229,45 @@ PanelSpec read_panel(const toml::table& t, const std::string& file, std::size_t 
 AirframeSpec parse_model(std::string_view text, const std::string& file_label,
                          const std::filesystem::path& base_dir) {
   const toml::table root = parse_toml(text, file_label);
-  // Each airfoil table file is read once, before the items are (a missing table is reported
-  // first); items that name the same file share its table.
+  // Each airfoil table or polar file is read once, before the items are (a missing file is
+  // reported first); items that name the same file share its table. Keyed by the key and the
+  // file's name: "file:x.csv", "polar:x.txt".
   std::map<std::string, std::shared_ptr<const AirfoilTable>> tables;
   if (const toml::array* airfoils = root.get_as<toml::array>("airfoil")) {
     for (std::size_t index = 0; index < airfoils->size(); ++index) {
       const toml::table* t = airfoils->get(index)->as_table();
       if (!t) continue;  // reported below
-      const toml::node* file = t->get("file");
-      if (!file || !file->is_string()) continue;  // reported below
-      const std::string rel = *file->value<std::string>();
-      if (tables.count(rel)) continue;
-      const std::filesystem::path path = base_dir / rel;
-      std::error_code ec;
-      const auto name = t->get_as<std::string>("name");
-      if (!std::filesystem::is_regular_file(path, ec))
-        throw InputError(io::location_of(file->source(), file_label),
-                         fmt::format("{}: file: expected an airfoil table file, found {} at '{}'",
-                                     item_context(*t, "airfoil", index),
-                                     std::filesystem::is_directory(path, ec) ? "a folder"
-                                                                             : "no file",
-                                     path.string()));
-      tables[rel] =
-          std::make_shared<const AirfoilTable>(read_airfoil_file(path, name ? name->get() : rel));
+      for (const char* key : {"file", "polar"}) {
+        const toml::node* file = t->get(key);
+        if (!file || !file->is_string()) continue;  // reported below
+        const std::string rel = *file->value<std::string>();
+        const std::string id = fmt::format("{}:{}", key, rel);
+        if (tables.count(id)) continue;
+        const std::filesystem::path path = base_dir / rel;
+        std::error_code ec;
+        const auto name = t->get_as<std::string>("name");
+        const bool polar = std::string_view(key) == "polar";
+        if (!std::filesystem::is_regular_file(path, ec))
+          throw InputError(
+              io::location_of(file->source(), file_label),
+              fmt::format(
+                  "{}: {}: expected {}, found {} at '{}'", item_context(*t, "airfoil", index), key,
+                  polar ? "an XFOIL polar file" : "an airfoil table file",
+                  std::filesystem::is_directory(path, ec) ? "a folder" : "no file", path.string()));
+        const std::string table_name = name ? name->get() : rel;
+        if (!polar) {
+          tables[id] = std::make_shared<const AirfoilTable>(read_airfoil_file(path, table_name));
+          continue;
+        }
+        // One polar, at one Reynolds and Mach number, extended to the whole circle
+        // (airfoil_polar.hpp); the section data do not vary with a strip's own Re.
+        const XfoilPolar x = read_xfoil_polar(path);
+        try {
+          tables[id] = std::make_shared<const AirfoilTable>(extended_polar(table_name, x.polar));
+        } catch (const InputError& e) {
+          throw InputError({path.string()}, e.what());
+        }
+      }
     }
   }
 
@@ -271,12 +289,32 @@ AirframeSpec parse_model(std::string_view text, const std::string& file_label,
     AirfoilSpec a;
     a.where = f.where();
     a.name = item_name(f, a.name_where);
-    const std::string file = f.text("file");
+    // The section's data: a table file, an XFOIL polar, or a NACA 4-digit designation.
+    const std::optional<std::string> file = f.optional_text("file");
+    const std::optional<std::string> polar = f.optional_text("polar");
+    const std::optional<std::string> naca = f.optional_text("naca");
     // cd0: the table's drag with its minimum moved to this value (the profile drag, e.g. of
     // a rougher or cleaner wing), the same shift at every angle; absent: the table as it is.
     const std::optional<double> cd0 = f.optional_number("cd0", check(SpecSection::airfoil, "cd0"));
+    const int given = (file ? 1 : 0) + (polar ? 1 : 0) + (naca ? 1 : 0);
+    if (given != 1) f.finish();  // a misspelt key first: "nacca" is not "no section data"
+    if (given != 1)
+      f.fail(
+          fmt::format("expected exactly one of file = \"TABLE.csv\", polar = \"XFOIL.txt\" "
+                      "or naca = \"2412\", found {}",
+                      given == 0 ? std::string("none") : fmt::format("{} of them", given)));
+    if (naca) {
+      try {
+        const NacaSection section = naca_four_digit(*naca);
+        a.table = std::make_shared<const AirfoilTable>(naca_table(a.name, section));
+      } catch (const InputError& e) {
+        f.fail(*f.node("naca"), "naca", e.what());
+      }
+    } else {
+      const std::string id = file ? "file:" + *file : "polar:" + *polar;
+      a.table = tables.at(id);
+    }
     f.finish();
-    a.table = tables.at(file);
     if (cd0) a.table = std::make_shared<const AirfoilTable>(with_minimum_drag(*a.table, *cd0));
     spec.airfoils.push_back(std::move(a));
   }

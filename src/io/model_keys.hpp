@@ -87,7 +87,7 @@ inline const NumberKey& number_key(SpecSection section, std::string_view name) {
 inline std::vector<std::string> other_keys(SpecSection section) {
   switch (section) {
     case SpecSection::airfoil:
-      return {"name", "file"};
+      return {"name", "file", "polar", "naca"};
     case SpecSection::mass:
       return {"name"};
     case SpecSection::surface:

@@ -1,14 +1,14 @@
 """Bad input, one file per case: every case exits with the expected status, says what the
 file's header expects, and writes nothing.
 
-Each file under tests/data/bad/{model,table,initial}/ starts with a comment line
+Each file under tests/data/bad/{model,table,polar,initial}/ starts with a comment line
 
     # expect: STATUS "MESSAGE"
 
 where MESSAGE must appear in stderr, with {file} standing for the file's path as passed
 (so that file:line:column is checked). An optional `# run: ARGS` line replaces the default
-command. Defaults: a model is flown (`simulate FILE -o OUT`); a table is named by a small
-model written next to OUT and flown; an initial state is flown from (`simulate --initial
+command. Defaults: a model is flown (`simulate FILE -o OUT`); a table (an XFOIL polar) is
+named by `file =` (`polar =`) of a small model written next to OUT and flown; an initial state is flown from (`simulate --initial
 FILE -o OUT`). Nothing may appear in OUT's folder and stdout must stay empty.
 """
 
@@ -67,13 +67,13 @@ def header(path):
 
 
 def cases():
-    for kind in ["model", "table", "initial"]:
+    for kind in ["model", "table", "polar", "initial"]:
         for path in sorted((BAD / kind).iterdir()):
             yield pytest.param(kind, path, id=f"{kind}/{path.name}")
 
 
 def test_every_kind_has_cases():
-    assert {p.values[0] for p in cases()} == {"model", "table", "initial"}
+    assert {p.values[0] for p in cases()} == {"model", "table", "polar", "initial"}
     assert len(list(cases())) >= 60
 
 
@@ -84,9 +84,12 @@ def test_bad_input(kind, path, tmp_path):
     out_dir.mkdir()
     out = out_dir / "history.csv"
     fields = {"file": str(path), "out": str(out)}
-    if kind == "table":
+    if kind in ("table", "polar"):
         model = tmp_path / "model.toml"
-        model.write_text(TABLE_MODEL.format(table=path))
+        text = TABLE_MODEL.format(table=path)
+        if kind == "polar":
+            text = text.replace('file = "', 'polar = "', 1)
+        model.write_text(text)
         fields["model"] = str(model)
         default = "simulate {model} -o {out}"
     elif kind == "initial":

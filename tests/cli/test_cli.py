@@ -340,3 +340,27 @@ def test_paper_writes_every_figure_and_table(tmp_path):
     for note_number in ["-1.9", "83", "6.9", "0.00254935", "0.01518767", "between 6 and 8"]:
         assert note_number in index
     assert not list(out.glob("*.tmp-*"))
+
+
+EXAMPLE = ROOT / "examples" / "naca-and-polar.toml"
+
+
+def test_example_with_a_polar_a_naca_section_and_an_engine_with_its_own_inertia():
+    """examples/naca-and-polar.toml: info names each airfoil's source and the engine's own
+    inertia; the airframe trims and has its five modes."""
+    text = run("info", EXAMPLE).stdout
+    assert "engine          8.61 8.19 11.1, 0 0 0" in text
+    info = run_json("info", EXAMPLE)
+    assert [i["name"] for i in info["own_inertia"]] == ["engine"]
+    assert info["own_inertia"][0]["inertia_slug_ft2"][2][2] == pytest.approx(11.10)
+    # The engine's own inertia is in the airframe's: the note's model without it has less.
+    base = run_json("info")
+    for i in range(3):
+        assert info["inertia_slug_ft2"][i][i] == pytest.approx(
+            base["inertia_slug_ft2"][i][i] + info["own_inertia"][0]["inertia_slug_ft2"][i][i],
+            rel=1e-9)
+    trim = run_json("trim", EXAMPLE)
+    assert abs(trim["residual"]) < 1e-6
+    assert -5.0 < trim["alpha_deg"] < 10.0
+    names = [m["name"] for m in run_json("modes", EXAMPLE)["modes"]]
+    assert names == ["short_period", "phugoid", "roll", "dutch_roll", "spiral"]
