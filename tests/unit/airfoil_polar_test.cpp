@@ -368,7 +368,7 @@ area_m2 = 2
   EXPECT_THAT(error("naca = \"2012\"\n"),
               HasSubstr("m.toml:16:8: airfoil 'a': naca: expected a NACA 4-digit designation "
                         "whose second digit"));
-  EXPECT_THAT(error("naca = \"0012\"\nfile = \"airfoils/cambered-note.csv\"\n"),
+  EXPECT_THAT(error("naca = \"0012\"\npolar = \"p2412.txt\"\n"),
               HasSubstr("airfoil 'a': expected exactly one of file = \"TABLE.csv\", polar = "
                         "\"XFOIL.txt\" or naca = \"2412\", found 2 of them"));
   EXPECT_THAT(error("cd0 = 0.01\n"), HasSubstr("found none"));
