@@ -3,13 +3,12 @@
 //       --benchmark_report_aggregates_only=true   (one command line)
 // Figures are medians of the repetitions. AIRPLANE_SIMD chooses the kernels' build.
 
-#include <future>
-#include <thread>
-#include <vector>
-
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
+#include <future>
+#include <thread>
+#include <vector>
 
 #include "airplane/report.hpp"
 
@@ -53,7 +52,8 @@ BENCHMARK(BM_Derivative);
 
 // The panel loads alone (aero_wrench), for 12, 120 and 1,200 panels: cost per panel.
 void BM_PanelLoads(benchmark::State& st) {
-  const Airframe af = st.range(0) == 12 ? model() : fine_strip_model(static_cast<int>((st.range(0) - 4) / 2));
+  const Airframe af =
+      st.range(0) == 12 ? model() : fine_strip_model(static_cast<int>((st.range(0) - 4) / 2));
   const State x = start(af);
   const double rho = standard_density(altitude(x));
   for (auto _ : st) benchmark::DoNotOptimize(aero_wrench(af, x.v_b, x.omega_b, rho));
@@ -66,7 +66,8 @@ BENCHMARK(BM_PanelLoads)->Arg(12)->Arg(120)->Arg(1200);
 
 // One RK4 step, and a derivative, for 12, 120 and 1,200 panels.
 void BM_Rk4Step(benchmark::State& st) {
-  const Airframe af = st.range(0) == 12 ? model() : fine_strip_model(static_cast<int>((st.range(0) - 4) / 2));
+  const Airframe af =
+      st.range(0) == 12 ? model() : fine_strip_model(static_cast<int>((st.range(0) - 4) / 2));
   State x = start(af);
   for (auto _ : st) {
     x = step_rk4(af, x, 1e-9);  // a tiny step keeps the state (and the work) the same
@@ -130,9 +131,9 @@ void BM_Flight100sRk4(benchmark::State& st) {
   o.method = Method::rk4;
   o.every = 1000000;
   for (auto _ : st) benchmark::DoNotOptimize(fly(af, x0, o));
-  st.counters["us_per_step"] = benchmark::Counter(static_cast<double>(st.iterations()) * 10000.0,
-                                                  benchmark::Counter::kIsRate | benchmark::Counter::kInvert,
-                                                  benchmark::Counter::kIs1000);
+  st.counters["us_per_step"] = benchmark::Counter(
+      static_cast<double>(st.iterations()) * 10000.0,
+      benchmark::Counter::kIsRate | benchmark::Counter::kInvert, benchmark::Counter::kIs1000);
 }
 BENCHMARK(BM_Flight100sRk4)->Unit(benchmark::kMillisecond);
 
@@ -156,7 +157,9 @@ void BM_Sweep9(benchmark::State& st) {
     cases.push_back(dihedral_edits(s, g * units::deg, {"bench"}));
     values.push_back(g);
   }
-  for (auto _ : st) benchmark::DoNotOptimize(run_cases(s, cases, values, StudyOptions{}, static_cast<int>(st.range(0))));
+  for (auto _ : st)
+    benchmark::DoNotOptimize(
+        run_cases(s, cases, values, StudyOptions{}, static_cast<int>(st.range(0))));
 }
 BENCHMARK(BM_Sweep9)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 

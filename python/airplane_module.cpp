@@ -122,12 +122,18 @@ py::object to_py(const Json& j) {
       for (const Json& v : j) l.append(to_py(v));
       return l;
     }
-    case Json::value_t::string: return py::str(j.get_ref<const std::string&>());
-    case Json::value_t::boolean: return py::bool_(j.get<bool>());
-    case Json::value_t::number_integer: return py::int_(j.get<long long>());
-    case Json::value_t::number_unsigned: return py::int_(j.get<unsigned long long>());
-    case Json::value_t::number_float: return py::float_(j.get<double>());
-    default: return py::float_(std::numeric_limits<double>::quiet_NaN());
+    case Json::value_t::string:
+      return py::str(j.get_ref<const std::string&>());
+    case Json::value_t::boolean:
+      return py::bool_(j.get<bool>());
+    case Json::value_t::number_integer:
+      return py::int_(j.get<long long>());
+    case Json::value_t::number_unsigned:
+      return py::int_(j.get<unsigned long long>());
+    case Json::value_t::number_float:
+      return py::float_(j.get<double>());
+    default:
+      return py::float_(std::numeric_limits<double>::quiet_NaN());
   }
 }
 
@@ -617,7 +623,8 @@ void define_module(py::module_& m) {
            "-------\n"
            "dict\n"
            "    kappa {rectangular, elliptic, triangular, model}, gamma0_deg\n"
-           "    {eq17_as_printed, eq17_note_span, eq17_with_model_span, model} and model_inputs {span_ft,\n"
+           "    {eq17_as_printed, eq17_note_span, eq17_with_model_span, model} and model_inputs "
+           "{span_ft,\n"
            "    fin_arm_ft, alpha_w_deg, alpha_w0_deg}.");
 
   m.def("load", &load, py::arg("path") = py::none(), py::arg("set") = py::none(),

@@ -6,14 +6,14 @@
 
 #include "airplane/aero.hpp"
 
-#include "panel_arrays.hpp"
-#include "simd_targets.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <memory>
 #include <type_traits>
+
+#include "panel_arrays.hpp"
+#include "simd_targets.hpp"
 
 namespace airplane {
 
@@ -41,7 +41,8 @@ PanelLoad panel_load(const Airframe& airframe, const Panel& panel, const Vec3& v
   load.F_b = k * ((-c.cl * u_n - c.cd * u_c) * panel.e_chord_b +
                   (c.cl * u_c - c.cd * u_n) * panel.e_normal_b);
   // Moment about the CG: r x F, plus the section moment q S c cm about the span axis.
-  load.M_b = panel.r_cg_b.cross(load.F_b) + (load.q * panel.area * panel.chord * c.cm) * panel.e_span_b;
+  load.M_b =
+      panel.r_cg_b.cross(load.F_b) + (load.q * panel.area * panel.chord * c.cm) * panel.e_span_b;
   return load;
 }
 
@@ -78,7 +79,8 @@ using Ints = typename VectorTypes<W>::Ints;
 
 // One field of W panels from block b on: that block (W = 4), or it and the next (W = 8).
 template <std::size_t W>
-[[gnu::always_inline]] inline Lanes<W> field(const PanelBlock* b, const double (PanelBlock::*f)[L]) {
+[[gnu::always_inline]] inline Lanes<W> field(const PanelBlock* b,
+                                             const double (PanelBlock::*f)[L]) {
   if constexpr (W == L) {
     return four_at(b->*f);
   } else {
@@ -116,8 +118,8 @@ struct LaneCoefficients {
 struct IntervalEnds {
   Lanes<4> cl0, cl1, cd0, cd1;
 };
-[[gnu::always_inline]] inline IntervalEnds interval_ends(const double* CLCD, int i0, int i1,
-                                                         int i2, int i3) {
+[[gnu::always_inline]] inline IntervalEnds interval_ends(const double* CLCD, int i0, int i1, int i2,
+                                                         int i3) {
   const Lanes<4> r0 = four_at(CLCD + 2 * i0), r1 = four_at(CLCD + 2 * i1);
   const Lanes<4> r2 = four_at(CLCD + 2 * i2), r3 = four_at(CLCD + 2 * i3);
   const Lanes<4> a = __builtin_shufflevector(r0, r1, 0, 4, 2, 6);  // cl_i and cl_i+1 of 0, 1
@@ -285,21 +287,20 @@ template <std::size_t W>
 // The kernels, one per SimdVariant this build has (simd_targets.hpp): the
 // same template built for each instruction set, four lanes (one AVX2 register, two SSE2 ones)
 // or eight (one AVX-512 register: half the vector operations a panel).
-Wrench wrench_baseline(const Airframe& airframe, const Vec3& v_b, const Vec3& omega_b,
-                       double rho) {
+Wrench wrench_baseline(const Airframe& airframe, const Vec3& v_b, const Vec3& omega_b, double rho) {
   return wrench_in_lanes<4>(airframe, v_b, omega_b, rho);
 }
 
 #ifdef AIRPLANE_MULTIVERSION
 __attribute__((target("arch=x86-64-v3"))) Wrench wrench_avx2(const Airframe& airframe,
-                                                             const Vec3& v_b,
-                                                             const Vec3& omega_b, double rho) {
+                                                             const Vec3& v_b, const Vec3& omega_b,
+                                                             double rho) {
   return wrench_in_lanes<4>(airframe, v_b, omega_b, rho);
 }
 
 __attribute__((target("arch=x86-64-v4"))) Wrench wrench_avx512(const Airframe& airframe,
-                                                               const Vec3& v_b,
-                                                               const Vec3& omega_b, double rho) {
+                                                               const Vec3& v_b, const Vec3& omega_b,
+                                                               double rho) {
   return wrench_in_lanes<8>(airframe, v_b, omega_b, rho);
 }
 #endif
@@ -307,13 +308,17 @@ __attribute__((target("arch=x86-64-v4"))) Wrench wrench_avx512(const Airframe& a
 // The strip-theory kernel built for `simd` (which the caller has checked this build has).
 AeroFunction strip_theory_kernel(SimdVariant simd) {
   switch (simd) {
-    case SimdVariant::baseline: return &wrench_baseline;
+    case SimdVariant::baseline:
+      return &wrench_baseline;
 #ifdef AIRPLANE_MULTIVERSION
-    case SimdVariant::avx2: return &wrench_avx2;
-    case SimdVariant::avx512: return &wrench_avx512;
+    case SimdVariant::avx2:
+      return &wrench_avx2;
+    case SimdVariant::avx512:
+      return &wrench_avx512;
 #else
     case SimdVariant::avx2:
-    case SimdVariant::avx512: break;
+    case SimdVariant::avx512:
+      break;
 #endif
   }
   return &wrench_baseline;
@@ -321,7 +326,8 @@ AeroFunction strip_theory_kernel(SimdVariant simd) {
 
 }  // namespace
 
-PanelArrays panel_arrays(const std::vector<Panel>& panels, const std::vector<AirfoilTable>& airfoils) {
+PanelArrays panel_arrays(const std::vector<Panel>& panels,
+                         const std::vector<AirfoilTable>& airfoils) {
   constexpr std::size_t L = PanelBlock::lanes;
   PanelArrays a;
   a.count = panels.size();
@@ -363,7 +369,6 @@ PanelArrays panel_arrays(const std::vector<Panel>& panels, const std::vector<Air
   }
   return a;
 }
-
 
 void prepare_aerodynamics(Airframe& af, SimdVariant simd) {
   af.simd = simd;

@@ -1,11 +1,11 @@
 #include "airplane/airfoil.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
-
-#include <fmt/format.h>
 
 #include "airplane/error.hpp"
 
@@ -15,9 +15,8 @@ constexpr double pi = std::numbers::pi;
 constexpr double edge_tolerance = 1e-9;  // rad
 }  // namespace
 
-AirfoilTable::AirfoilTable(std::string name, std::vector<double> alpha_rad,
-                           std::vector<double> cl, std::vector<double> cd,
-                           std::vector<double> cm)
+AirfoilTable::AirfoilTable(std::string name, std::vector<double> alpha_rad, std::vector<double> cl,
+                           std::vector<double> cd, std::vector<double> cm)
     : name_(std::move(name)), alpha_(std::move(alpha_rad)), has_cm_(!cm.empty()) {
   const std::size_t n = alpha_.size();
   const auto fail = [&](const std::string& what) {
@@ -38,7 +37,8 @@ AirfoilTable::AirfoilTable(std::string name, std::vector<double> alpha_rad,
                        alpha_[i] * 180.0 / pi, alpha_[i - 1] * 180.0 / pi));
     rows_[i] = {cl[i], cd[i], cm[i]};
   }
-  if (std::abs(alpha_.front() + pi) > edge_tolerance || std::abs(alpha_.back() - pi) > edge_tolerance)
+  if (std::abs(alpha_.front() + pi) > edge_tolerance ||
+      std::abs(alpha_.back() - pi) > edge_tolerance)
     fail(fmt::format("alpha must cover -180 ... 180 deg; found {} ... {} deg",
                      alpha_.front() * 180.0 / pi, alpha_.back() * 180.0 / pi));
   cl_ = std::move(cl);
@@ -71,9 +71,9 @@ AirfoilCoefficients AirfoilTable::at_general(double alpha_rad) const {
     return interpolate(i, x - static_cast<double>(i));
   }
   const auto it = std::upper_bound(alpha_.begin(), alpha_.end(), alpha_rad);
-  const std::size_t i = std::min(
-      static_cast<std::size_t>(std::max<std::ptrdiff_t>(it - alpha_.begin() - 1, 0)),
-      rows_.size() - 2);
+  const std::size_t i =
+      std::min(static_cast<std::size_t>(std::max<std::ptrdiff_t>(it - alpha_.begin() - 1, 0)),
+               rows_.size() - 2);
   return interpolate(i, (alpha_rad - alpha_[i]) / (alpha_[i + 1] - alpha_[i]));
 }
 

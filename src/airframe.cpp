@@ -1,12 +1,12 @@
 #include "airplane/airframe.hpp"
 
+#include <fmt/format.h>
+
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <map>
 #include <numbers>
-
-#include <Eigen/Eigenvalues>
-#include <fmt/format.h>
 
 #include "panel_arrays.hpp"
 
@@ -226,8 +226,9 @@ MassProperties checked_mass_properties(const std::vector<PointMass>& masses,
                                        const SourceLocation& where) {
   const MassProperties mp = mass_properties(masses);
   if (masses.empty() || !(mp.mass > 0.0))
-    throw InputError(where, "the model has no mass: expected at least one [[mass]] or a "
-                            "panel or strip with a mass");
+    throw InputError(where,
+                     "the model has no mass: expected at least one [[mass]] or a "
+                     "panel or strip with a mass");
   // Finite inputs can still overflow: a sum of masses near 1e308 kg, a distance squared.
   if (!std::isfinite(mp.mass) || !mp.cg.allFinite() || !mp.inertia.allFinite())
     throw InputError(where,
@@ -307,10 +308,9 @@ void check_finite_geometry(const Airframe& af, const Geometry& g, const SourceLo
   }
   if (!(std::isfinite(af.reference_area) && std::isfinite(af.reference_span) &&
         af.reference_chord > 0.0 && std::isfinite(af.reference_chord)))
-    throw InputError(where,
-                     fmt::format("the reference area {:.6g} m^2 and span {:.6g} m overflow: "
-                                 "expected sizes that double precision can represent",
-                                 af.reference_area, af.reference_span));
+    throw InputError(where, fmt::format("the reference area {:.6g} m^2 and span {:.6g} m overflow: "
+                                        "expected sizes that double precision can represent",
+                                        af.reference_area, af.reference_span));
 }
 
 }  // namespace
@@ -381,9 +381,10 @@ Airframe compile(const AirframeSpec& spec) { return compile(spec, default_simd_v
 Airframe compile(const AirframeSpec& spec, SimdVariant simd) {
   const std::vector<SimdVariant> supported = supported_simd_variants();
   if (std::find(supported.begin(), supported.end(), simd) == supported.end())
-    throw InputError(fmt::format("compile: expected a SIMD variant this processor runs, found "
-                                 "'{}'",
-                                 to_string(simd)));
+    throw InputError(
+        fmt::format("compile: expected a SIMD variant this processor runs, found "
+                    "'{}'",
+                    to_string(simd)));
   Airframe af;
   af.name = spec.name;
   af.source = spec.where.file;

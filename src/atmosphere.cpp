@@ -1,13 +1,12 @@
 #include "airplane/atmosphere.hpp"
 
+#include <fmt/format.h>
+
 #include <array>
 #include <cmath>
 #include <stdexcept>
 
-#include <fmt/format.h>
-
 #include "airplane/error.hpp"
-
 #include "airplane/units.hpp"
 
 namespace airplane {
@@ -156,7 +155,8 @@ double mach_from_impact_pressure(double qc, double p) {
 }
 void check_subsonic(double mach) {
   if (!(mach >= 0.0 && mach < 1.0))
-    throw OutsideAtmosphere(fmt::format("Mach {} is outside the subsonic airspeed relations", mach));
+    throw OutsideAtmosphere(
+        fmt::format("Mach {} is outside the subsonic airspeed relations", mach));
 }
 }  // namespace
 

@@ -1,11 +1,10 @@
 #include "airplane/bundled_models.hpp"
 
 #include <dlfcn.h>
+#include <fmt/format.h>
 
 #include <algorithm>
 #include <cstdlib>
-
-#include <fmt/format.h>
 
 #include "airplane/error.hpp"
 
@@ -51,9 +50,10 @@ fs::path bundled_models_dir() {
     if (fs::is_regular_file(p / (std::string(default_model) + ".toml"), ec)) return p;
     tried += (tried.empty() ? "" : ", ") + p.string();
   }
-  throw InputError(fmt::format("cannot find the bundled models (looked in: {}); set "
-                               "AIRPLANE_MODELS_DIR to the folder that holds cessna150.toml",
-                               tried.empty() ? "nowhere" : tried));
+  throw InputError(
+      fmt::format("cannot find the bundled models (looked in: {}); set "
+                  "AIRPLANE_MODELS_DIR to the folder that holds cessna150.toml",
+                  tried.empty() ? "nowhere" : tried));
 }
 
 std::vector<std::string> bundled_model_names() {

@@ -48,8 +48,8 @@ namespace {
   const Quat omega_q(0.0, x.omega_b.x(), x.omega_b.y(), x.omega_b.z());
   d.q_dot_nb.coeffs() = 0.5 * (x.q_nb * omega_q).coeffs();
   // Newton in the rotating body axes: m (dv/dt + omega x v) = F + m g.
-  d.v_dot_b = af.inverse_mass * aero.F_b + gravity_in_body_axes(R_nb, env.g) -
-              x.omega_b.cross(x.v_b);
+  d.v_dot_b =
+      af.inverse_mass * aero.F_b + gravity_in_body_axes(R_nb, env.g) - x.omega_b.cross(x.v_b);
   // Euler's rigid-body equation: I domega/dt + omega x (I omega) = M.
   d.omega_dot_b = af.inertia_inv_b * (aero.M_b - x.omega_b.cross(af.inertia_b * x.omega_b));
   return d;
@@ -60,8 +60,9 @@ StateDerivative derivative_baseline(const Airframe& af, const State& x, const En
 }
 
 #ifdef AIRPLANE_MULTIVERSION
-__attribute__((target("arch=x86-64-v3"))) StateDerivative derivative_avx2(
-    const Airframe& af, const State& x, const Environment& env) {
+__attribute__((target("arch=x86-64-v3"))) StateDerivative derivative_avx2(const Airframe& af,
+                                                                          const State& x,
+                                                                          const Environment& env) {
   return derivative_body(af, x, env);
 }
 
@@ -78,9 +79,12 @@ __attribute__((target("arch=x86-64-v4"))) StateDerivative derivative_avx512(
 StateDerivative derivative(const Airframe& af, const State& x, const Environment& env) {
 #ifdef AIRPLANE_MULTIVERSION
   switch (af.simd) {
-    case SimdVariant::avx512: return derivative_avx512(af, x, env);
-    case SimdVariant::avx2: return derivative_avx2(af, x, env);
-    case SimdVariant::baseline: break;
+    case SimdVariant::avx512:
+      return derivative_avx512(af, x, env);
+    case SimdVariant::avx2:
+      return derivative_avx2(af, x, env);
+    case SimdVariant::baseline:
+      break;
   }
 #endif
   return derivative_baseline(af, x, env);

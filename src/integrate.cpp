@@ -1,10 +1,10 @@
 #include "airplane/integrate.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
-
-#include <fmt/format.h>
 
 #include "airplane/atmosphere.hpp"
 #include "airplane/error.hpp"
@@ -13,9 +13,12 @@ namespace airplane {
 
 const char* to_string(Method m) {
   switch (m) {
-    case Method::euler: return "euler";
-    case Method::rk4: return "rk4";
-    case Method::dopri5: return "dopri5";
+    case Method::euler:
+      return "euler";
+    case Method::rk4:
+      return "rk4";
+    case Method::dopri5:
+      return "dopri5";
   }
   return "euler";
 }
@@ -28,14 +31,22 @@ std::optional<Method> method_from_name(std::string_view name) {
 
 const char* to_string(StopReason r) {
   switch (r) {
-    case StopReason::completed: return "completed";
-    case StopReason::ground: return "ground";
-    case StopReason::airspeed: return "airspeed";
-    case StopReason::non_finite: return "non_finite";
-    case StopReason::atmosphere: return "atmosphere";
-    case StopReason::cancelled: return "cancelled";
-    case StopReason::mach: return "mach";
-    case StopReason::step_collapsed: return "step_collapsed";
+    case StopReason::completed:
+      return "completed";
+    case StopReason::ground:
+      return "ground";
+    case StopReason::airspeed:
+      return "airspeed";
+    case StopReason::non_finite:
+      return "non_finite";
+    case StopReason::atmosphere:
+      return "atmosphere";
+    case StopReason::cancelled:
+      return "cancelled";
+    case StopReason::mach:
+      return "mach";
+    case StopReason::step_collapsed:
+      return "step_collapsed";
   }
   return "completed";
 }
@@ -83,8 +94,8 @@ StateDerivative rk4_sum(const StateDerivative& a, const StateDerivative& b,
                         const StateDerivative& c, const StateDerivative& d) {
   StateDerivative m;
   m.p_dot_n = a.p_dot_n + 2.0 * (b.p_dot_n + c.p_dot_n) + d.p_dot_n;
-  m.q_dot_nb.coeffs() = a.q_dot_nb.coeffs() + 2.0 * (b.q_dot_nb.coeffs() + c.q_dot_nb.coeffs()) +
-                        d.q_dot_nb.coeffs();
+  m.q_dot_nb.coeffs() =
+      a.q_dot_nb.coeffs() + 2.0 * (b.q_dot_nb.coeffs() + c.q_dot_nb.coeffs()) + d.q_dot_nb.coeffs();
   m.v_dot_b = a.v_dot_b + 2.0 * (b.v_dot_b + c.v_dot_b) + d.v_dot_b;
   m.omega_dot_b = a.omega_dot_b + 2.0 * (b.omega_dot_b + c.omega_dot_b) + d.omega_dot_b;
   return m;
@@ -131,8 +142,8 @@ constexpr double d1 = -12715105075.0 / 11282082432.0, d3 = 87487479700.0 / 32700
 // k7 is the next step's k1), and what the dense output of the step needs.
 struct Dopri5Attempt {
   AdaptiveStep step;
-  StateVector k7;     // the slope at the new state (as accepted: its quaternion unit)
-  StateVector r[5];   // the coefficients of the continuous extension
+  StateVector k7;    // the slope at the new state (as accepted: its quaternion unit)
+  StateVector r[5];  // the coefficients of the continuous extension
 };
 
 Dopri5Attempt attempt_dopri5(const Airframe& af, const StateVector& y, const StateVector& k1,
@@ -161,7 +172,8 @@ Dopri5Attempt attempt_dopri5(const Airframe& af, const StateVector& y, const Sta
     s.state = state_from_vector(y);
     return out;
   }
-  // Dense output: y(t + theta h) = r0 + theta (r1 + (1 - theta) (r2 + theta (r3 + (1 - theta) r4))).
+  // Dense output: y(t + theta h) = r0 + theta (r1 + (1 - theta) (r2 + theta (r3 + (1 - theta)
+  // r4))).
   out.r[0] = y;
   out.r[1] = y5 - y;
   out.r[2] = h * k1 - out.r[1];
@@ -181,7 +193,8 @@ Dopri5Attempt attempt_dopri5(const Airframe& af, const StateVector& y, const Sta
 // The state at fraction theta of an accepted step (its quaternion renormalised).
 State dense_output(const Dopri5Attempt& a, double theta) {
   const StateVector y =
-      a.r[0] + theta * (a.r[1] + (1.0 - theta) * (a.r[2] + theta * (a.r[3] + (1.0 - theta) * a.r[4])));
+      a.r[0] +
+      theta * (a.r[1] + (1.0 - theta) * (a.r[2] + theta * (a.r[3] + (1.0 - theta) * a.r[4])));
   return normalized(state_from_vector(y));
 }
 
@@ -202,9 +215,9 @@ bool finite(const State& x) { return to_vector(x).allFinite(); }
 std::optional<FlightStop> check_envelope(const Airframe& af, const State& x, double t,
                                          const FlightOptions& o) {
   if (!finite(x))
-    return FlightStop{StopReason::non_finite,
-                      fmt::format("the state became non-finite (NaN or infinity) at t = {:.10g} s",
-                                  t)};
+    return FlightStop{
+        StopReason::non_finite,
+        fmt::format("the state became non-finite (NaN or infinity) at t = {:.10g} s", t)};
   const double h = altitude(x);
   if (h < o.ground_altitude)
     return FlightStop{StopReason::ground,
@@ -236,12 +249,15 @@ void validate(const FlightOptions& o) {
   if (!(o.dt > 0.0) || !std::isfinite(o.dt))
     throw InputError(fmt::format("dt: expected a finite number > 0 s, found {}", o.dt));
   if (!(o.duration >= 0.0) || !std::isfinite(o.duration))
-    throw InputError(fmt::format("duration: expected a finite number >= 0 s, found {}", o.duration));
-  if (o.every < 1) throw InputError(fmt::format("every: expected a whole number >= 1, found {}", o.every));
+    throw InputError(
+        fmt::format("duration: expected a finite number >= 0 s, found {}", o.duration));
+  if (o.every < 1)
+    throw InputError(fmt::format("every: expected a whole number >= 1, found {}", o.every));
   if (!(o.duration / o.dt <= 1e12))
-    throw InputError(fmt::format("duration: expected at most 1e12 steps of dt = {:.10g} s, found "
-                                 "{:.3g} steps",
-                                 o.dt, o.duration / o.dt));
+    throw InputError(
+        fmt::format("duration: expected at most 1e12 steps of dt = {:.10g} s, found "
+                    "{:.3g} steps",
+                    o.dt, o.duration / o.dt));
   if (o.method == Method::dopri5 && !(o.tolerance.rtol > 0.0 && std::isfinite(o.tolerance.rtol)))
     throw InputError(fmt::format("rtol: expected a finite number > 0, found {}", o.tolerance.rtol));
   if (o.method == Method::dopri5 && !(o.tolerance.atol > 0.0 && std::isfinite(o.tolerance.atol)))
@@ -361,9 +377,8 @@ FlightResult fly(const Airframe& af, const State& x0, const FlightOptions& o,
 
   // At least one step for any duration > 0, however short against dt.
   const long long n =
-      o.duration > 0.0
-          ? std::max(1LL, static_cast<long long>(std::ceil(o.duration / o.dt - 1e-9)))
-          : 0;
+      o.duration > 0.0 ? std::max(1LL, static_cast<long long>(std::ceil(o.duration / o.dt - 1e-9)))
+                       : 0;
   for (long long k = 1; k <= n; ++k) {
     if (cancelled()) return end(StopReason::cancelled, cancel_message());
     // Times are k dt, not a running sum; the last step is shortened to end on the duration.

@@ -14,8 +14,8 @@ State perturbed(const State& reference, const LinearVector& dx) {
   return x;
 }
 
-LinearVector tangent_rate(const Airframe& airframe, const State& reference,
-                          const LinearVector& dx, const Environment& env) {
+LinearVector tangent_rate(const Airframe& airframe, const State& reference, const LinearVector& dx,
+                          const Environment& env) {
   const State x = perturbed(reference, dx);
   const StateDerivative d = derivative(airframe, x, env);
   // With q = exp(dphi/2) q0 and q0 fixed, d(dphi)/dt = omega_n + O(|dphi| |omega|), and the

@@ -84,8 +84,10 @@ double find_root(const std::function<double(double)>& f, double a, double b, dou
         p = s * (2.0 * m * qq * (qq - r) - (b - a) * (r - 1.0));
         q = (qq - 1.0) * (r - 1.0) * (s - 1.0);
       }
-      if (p > 0) q = -q;
-      else p = -p;
+      if (p > 0)
+        q = -q;
+      else
+        p = -p;
       if (2.0 * p < std::min(3.0 * m * q - std::abs(tol * q), std::abs(e * q))) {
         e = d;
         d = p / q;
@@ -143,7 +145,8 @@ double adaptive(const std::function<double(double)>& f, double a, double b, doub
   if (whole.error <= tol || depth >= 50) return whole.value;
   const double m = 0.5 * (a + b);
   const Estimate left = gauss_kronrod(f, a, m), right = gauss_kronrod(f, m, b);
-  return adaptive(f, a, m, 0.5 * tol, left, depth + 1) + adaptive(f, m, b, 0.5 * tol, right, depth + 1);
+  return adaptive(f, a, m, 0.5 * tol, left, depth + 1) +
+         adaptive(f, m, b, 0.5 * tol, right, depth + 1);
 }
 
 }  // namespace

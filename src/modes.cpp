@@ -1,11 +1,11 @@
 #include "airplane/modes.hpp"
 
+#include <fmt/format.h>
+
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-
-#include <Eigen/Eigenvalues>
-#include <fmt/format.h>
 
 #include "airplane/error.hpp"
 
@@ -26,10 +26,10 @@ LinearVector dimensionless_scale(const Airframe& af, const Linearization& lin) {
 
 struct Candidate {
   Complex lambda;
-  LinearModeVector v;          // as Eigen returns it
+  LinearModeVector v;                                 // as Eigen returns it
   Eigen::Matrix<double, linear_state_count, 1> size;  // |dimensionless component|^2
   double lateral;
-  std::string kind;            // assigned below
+  std::string kind;  // assigned below
 };
 
 double share(const Candidate& c, std::initializer_list<int> num, std::initializer_list<int> den) {
@@ -61,8 +61,9 @@ Mode make_mode(const Candidate& c, const LinearVector& scale) {
 
 // Gives the same name to several candidates: name alone, or name_1, name_2 by |lambda|.
 void name_all(std::vector<Candidate*> group, const std::string& name) {
-  std::sort(group.begin(), group.end(),
-            [](const Candidate* a, const Candidate* b) { return std::abs(a->lambda) > std::abs(b->lambda); });
+  std::sort(group.begin(), group.end(), [](const Candidate* a, const Candidate* b) {
+    return std::abs(a->lambda) > std::abs(b->lambda);
+  });
   for (std::size_t i = 0; i < group.size(); ++i)
     group[i]->kind = group.size() == 1 ? name : fmt::format("{}_{}", name, i + 1);
 }
@@ -93,8 +94,10 @@ std::vector<Mode> find_modes(const Airframe& af, const Linearization& lin) {
   std::vector<Candidate*> lon_osc, lon_real, lat_osc, lat_real;
   for (Candidate& c : all) {
     const bool osc = c.lambda.imag() != 0.0;
-    if (c.lateral < 0.5) (osc ? lon_osc : lon_real).push_back(&c);
-    else (osc ? lat_osc : lat_real).push_back(&c);
+    if (c.lateral < 0.5)
+      (osc ? lon_osc : lon_real).push_back(&c);
+    else
+      (osc ? lat_osc : lat_real).push_back(&c);
   }
   const auto speed_share = [](const Candidate* c) { return share(*c, {lin_u}, {lin_u, lin_w}); };
   const auto sideslip_share = [](const Candidate* c) {
@@ -107,8 +110,8 @@ std::vector<Mode> find_modes(const Airframe& af, const Linearization& lin) {
   std::sort(lon_osc.begin(), lon_osc.end(),
             [&](auto* a, auto* b) { return speed_share(a) > speed_share(b); });
   for (std::size_t i = 0; i < lon_osc.size(); ++i) {
-    const bool is_phugoid = (i == 0 && lon_osc.size() > 1) ||
-                            (lon_osc.size() == 1 && speed_share(lon_osc[0]) > 0.5);
+    const bool is_phugoid =
+        (i == 0 && lon_osc.size() > 1) || (lon_osc.size() == 1 && speed_share(lon_osc[0]) > 0.5);
     (is_phugoid ? phugoid : short_period).push_back(lon_osc[i]);
   }
   for (Candidate* c : lon_real) (speed_share(c) > 0.5 ? phugoid : short_period).push_back(c);
@@ -121,7 +124,8 @@ std::vector<Mode> find_modes(const Airframe& af, const Linearization& lin) {
   std::vector<Candidate*> dutch, roll_spiral;
   std::sort(lat_osc.begin(), lat_osc.end(),
             [&](auto* a, auto* b) { return sideslip_share(a) > sideslip_share(b); });
-  for (std::size_t i = 0; i < lat_osc.size(); ++i) (i == 0 ? dutch : roll_spiral).push_back(lat_osc[i]);
+  for (std::size_t i = 0; i < lat_osc.size(); ++i)
+    (i == 0 ? dutch : roll_spiral).push_back(lat_osc[i]);
   std::sort(lat_real.begin(), lat_real.end(),
             [&](auto* a, auto* b) { return roll_share(a) > roll_share(b); });
   if (lat_real.size() == 1) {
@@ -145,7 +149,8 @@ std::vector<Mode> find_modes(const Airframe& af, const Linearization& lin) {
                           n.find_first_not_of("0123456789", cut + 1) == std::string::npos;
     const std::string kind = numbered ? n.substr(0, cut) : n;
     int i = 0;
-    for (const char* k : {"short_period", "phugoid", "roll", "dutch_roll", "spiral", "roll_spiral"}) {
+    for (const char* k :
+         {"short_period", "phugoid", "roll", "dutch_roll", "spiral", "roll_spiral"}) {
       if (kind == k) return i;
       ++i;
     }
@@ -166,8 +171,9 @@ const Mode* mode_named(const std::vector<Mode>& modes, std::string_view name) {
 double spiral_eigenvalue(const std::vector<Mode>& modes) {
   const Mode* s = mode_named(modes, "spiral");
   if (!s)
-    throw RuntimeFailure("no spiral mode: the lateral modes hold no real mode dominated by yaw "
-                         "rate (roll and spiral may have merged into an oscillation)");
+    throw RuntimeFailure(
+        "no spiral mode: the lateral modes hold no real mode dominated by yaw "
+        "rate (roll and spiral may have merged into an oscillation)");
   return s->eigenvalue.real();
 }
 

@@ -32,7 +32,7 @@ struct PanelArrays {
   // ceil(size() / 4) blocks and inert ones to make an even number, so that two blocks give
   // the eight lanes of an AVX-512 register.
   std::vector<PanelBlock> blocks;
-  std::size_t count = 0;           // panels; the lanes beyond them are inert
+  std::size_t count = 0;  // panels; the lanes beyond them are inert
   // The airfoil every panel uses when they all use the same one and it is uniform, else -1.
   int shared_airfoil = -1;
   // The shared airfoil's cl and cd columns interleaved (cl_0, cd_0, cl_1, cd_1, ...), so that

@@ -1,9 +1,9 @@
 #include "airplane/rule.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <numbers>
-
-#include <fmt/format.h>
 
 #include "airplane/aero.hpp"
 #include "airplane/atmosphere.hpp"
@@ -66,9 +66,10 @@ double model_kappa(const Airframe& af) {
     second += p.area * p.span_station * p.span_station;
   }
   if (!any || first <= 0.0)
-    throw InputError(fmt::format("model {}: the rule of thumb needs a [[surface]] with role = "
-                                 "\"wing\"",
-                                 af.name));
+    throw InputError(
+        fmt::format("model {}: the rule of thumb needs a [[surface]] with role = "
+                    "\"wing\"",
+                    af.name));
   return second / first / (0.5 * af.reference_span);
 }
 
@@ -91,9 +92,10 @@ ModelRule model_rule(const Airframe& af, const TrimResult& trim) {
     if (s.role == SurfaceRole::wing && !wing) wing = &s;
   }
   if (fin_area <= 0.0)
-    throw InputError(fmt::format("model {}: the rule of thumb needs a surface with role = "
-                                 "\"fin\"",
-                                 af.name));
+    throw InputError(
+        fmt::format("model {}: the rule of thumb needs a surface with role = "
+                    "\"fin\"",
+                    af.name));
   r.fin_arm = fin_moment / fin_area;
   r.alpha_w = trim.alpha + wing->incidence;
   const Panel& wing_panel = af.panels[static_cast<std::size_t>(wing->first_panel)];
@@ -151,7 +153,9 @@ RuleReport rule_report(const Airframe& af, const TrimResult& trim) {
   // with the printed b = 30 ft, with the note's own b = 33.3 ft (docs/misprints.md) and with
   // the model's span.
   const double dalpha = (-1.9 + 3.5 + 2.9) * units::deg;
-  const auto eq17 = [&](double b) { return rule_gamma0(2.0 / 3.0, b, 13.07 * units::ft, dalpha, 0.0); };
+  const auto eq17 = [&](double b) {
+    return rule_gamma0(2.0 / 3.0, b, 13.07 * units::ft, dalpha, 0.0);
+  };
   r.gamma0_eq17_as_printed = eq17(30.0 * units::ft);
   r.gamma0_eq17_note_span = eq17(33.3 * units::ft);
   r.gamma0_eq17_with_model_span = eq17(r.model.span);

@@ -144,7 +144,8 @@ void apply_surface(SurfaceSpec& s, const SpecEdit& e) {
       if (e.component != -1) not_a_number(e, "not a vector or list");
       const double most = e.field == SpecField::lattice_strips ? 200.0 : 50.0;
       if (!(e.value >= 1.0 && e.value <= most && e.value == std::floor(e.value)))
-        not_a_number(e, fmt::format("expected a whole number from 1 to {}, found {}", most, e.value));
+        not_a_number(e,
+                     fmt::format("expected a whole number from 1 to {}, found {}", most, e.value));
       (e.field == SpecField::lattice_strips ? s.lattice_strips : s.lattice_chordwise) =
           static_cast<int>(e.value);
       return;

@@ -45,8 +45,9 @@ double pitching_moment_coefficient(const Airframe& af, double alpha) { return cm
 
 TrimResult trim(const Airframe& af, double altitude_m, const Environment& env) {
   if (af.panels.empty())
-    throw RuntimeFailure("cannot trim: the model has no aerodynamic panels, so a bare body has "
-                         "no glide (it can still be flown ballistically with --initial)");
+    throw RuntimeFailure(
+        "cannot trim: the model has no aerodynamic panels, so a bare body has "
+        "no glide (it can still be flown ballistically with --initial)");
   if (!(env.g > 0.0 && std::isfinite(env.g)))
     throw RuntimeFailure(fmt::format("cannot trim a glide in gravity g = {} m/s^2", env.g));
   const double rho = env.density ? *env.density : standard_density(altitude_m);
@@ -154,9 +155,10 @@ TrimResult trim(const Airframe& af, double altitude_m, const Environment& env) {
   t.tas = std::sqrt(2.0 * t.q / rho);
   const AtmosphereState atm = standard_atmosphere(altitude_m);
   if (!(t.tas < atm.speed_of_sound_m_s))
-    throw RuntimeFailure(fmt::format("cannot trim: the glide would need {:.4g} m/s, not subsonic "
-                                     "(Mach {:.3g}); the wing loading is too high",
-                                     t.tas, t.tas / atm.speed_of_sound_m_s));
+    throw RuntimeFailure(
+        fmt::format("cannot trim: the glide would need {:.4g} m/s, not subsonic "
+                    "(Mach {:.3g}); the wing loading is too high",
+                    t.tas, t.tas / atm.speed_of_sound_m_s));
   t.cas = cas_from_tas(t.tas, altitude_m);
   t.eas = eas_from_tas(t.tas, altitude_m);
   t.cl = ld.L / af.reference_area;

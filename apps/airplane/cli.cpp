@@ -1,5 +1,8 @@
 #include "cli.hpp"
 
+#include <fmt/format.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
@@ -8,10 +11,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <optional>
-
-#include <unistd.h>
-
-#include <fmt/format.h>
 
 namespace airplane::cli {
 namespace {
@@ -105,9 +104,10 @@ CLI::Validator output_file() {
 }
 
 std::string altitude_help() {
-  return fmt::format("start altitude, ft (default {:.0f} ft: well above the ground for a 100 s "
-                     "glide)",
-                     default_altitude_ft);
+  return fmt::format(
+      "start altitude, ft (default {:.0f} ft: well above the ground for a 100 s "
+      "glide)",
+      default_altitude_ft);
 }
 
 void add_altitude_option(CLI::App* cmd, double& altitude_ft) {

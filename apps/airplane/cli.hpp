@@ -2,14 +2,13 @@
 // Shared pieces of the command-line program: the subcommand registry, model options, and
 // output helpers. Each subcommand lives in its own cmd_<name>.cpp.
 
+#include <CLI/CLI.hpp>
 #include <functional>
 #include <mutex>
 #include <optional>
 #include <string>
 #include <utility>
 #include <vector>
-
-#include <CLI/CLI.hpp>
 
 #include "airplane/report.hpp"
 

@@ -86,7 +86,8 @@ int run(const Options& o) {
   for (const ConvergenceRow& r : s.rows)
     fmt::print("  {:<7} {:>8g} {:>8g} {:12.8f} {:12.8f} {:12.8f} {:8.4f} {:8.4f} {:8.4f} {:>9}{}\n",
                to_string(r.method), r.dt, r.tolerance, r.omega.x(), r.omega.y(), r.omega.z(),
-               r.percent.x(), r.percent.y(), r.percent.z(), r.steps, r.reference ? "  reference" : "");
+               r.percent.x(), r.percent.y(), r.percent.z(), r.steps,
+               r.reference ? "  reference" : "");
   fmt::print("  observed order: note's scheme {:.3f}, RK4 {:.3f}\n", s.order_euler, s.order_rk4);
   return 0;
 }

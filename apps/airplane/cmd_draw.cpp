@@ -1,8 +1,8 @@
 // airplane draw: three views of a model (the note's Fig. 1) as SVG.
 
-#include <iostream>
-
 #include <fmt/format.h>
+
+#include <iostream>
 
 #include "cli.hpp"
 
@@ -18,10 +18,11 @@ struct Options {
 int run(const Options& o) {
   if (!o.output.empty()) check_output_path(o.output);
   const LoadedModel m = load(o.model);
-  const std::string svg = three_view_svg(
-      m.airframe, fmt::format("{}: {} point masses, {} panels", m.airframe.name,
-                              m.airframe.masses.size(), m.airframe.panels.size()),
-      o.width);
+  const std::string svg =
+      three_view_svg(m.airframe,
+                     fmt::format("{}: {} point masses, {} panels", m.airframe.name,
+                                 m.airframe.masses.size(), m.airframe.panels.size()),
+                     o.width);
   if (o.output.empty()) {
     std::cout << svg;
     return 0;
@@ -43,7 +44,8 @@ void add_draw(CLI::App& app, Registry& r) {
       "draw", "three views of a model as SVG: point masses sized by mass, panels with their c.p.");
   add_model_options(cmd, o->model);
   cmd->add_option("-o,--output", o->output, "write the SVG here instead of stdout");
-  cmd->add_option("--width", o->width, "width in pixels (default 960)")->check(CLI::Range(360, 10000));
+  cmd->add_option("--width", o->width, "width in pixels (default 960)")
+      ->check(CLI::Range(360, 10000));
   r.add(cmd, [o] { return run(*o); });
 }
 

@@ -44,8 +44,9 @@ int run(const Options& o) {
 void add_modes(CLI::App& app, Registry& r) {
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
-      "modes", "linearise about trim and name the modes by their eigenvectors: short period, "
-               "phugoid, roll, dutch roll, spiral");
+      "modes",
+      "linearise about trim and name the modes by their eigenvectors: short period, "
+      "phugoid, roll, dutch roll, spiral");
   add_model_options(cmd, o->model);
   add_altitude_option(cmd, o->altitude_ft);
   r.add(cmd, [o] { return run(*o); });

@@ -48,8 +48,9 @@ int run(const Options& o) {
 void add_paper(CLI::App& app, Registry& r) {
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
-      "paper", "reproduce the whole note: every figure (SVG) and table (CSV, JSON) and an "
-               "index.html that compares them with the note's numbers");
+      "paper",
+      "reproduce the whole note: every figure (SVG) and table (CSV, JSON) and an "
+      "index.html that compares them with the note's numbers");
   cmd->add_option("--out", o->out, "output folder (default paper-out)");
   cmd->add_option("--model", o->model, "model file or bundled name (default: cessna150)");
   add_set_option(cmd, o->set);

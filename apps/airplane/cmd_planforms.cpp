@@ -41,8 +41,8 @@ int run(const Options& o) {
              o.aero.empty()
                  ? ""
                  : fmt::format(", {} aerodynamics", to_string(models.front().aerodynamics)));
-  fmt::print("  {:<24} {:>8} {:>8} {:>10} {:>10} {:>10} {:>10} {:>10}\n", "model", "kappa", "k model",
-             "rule, deg", "rule(k_m)", "sim, deg", "sim ratio", "kappa ratio");
+  fmt::print("  {:<24} {:>8} {:>8} {:>10} {:>10} {:>10} {:>10} {:>10}\n", "model", "kappa",
+             "k model", "rule, deg", "rule(k_m)", "sim, deg", "sim ratio", "kappa ratio");
   for (const PlanformResult& p : res)
     fmt::print("  {:<24} {:8.4f} {:8.4f} {:10.3f} {:10.3f} {:10.3f} {:10.3f} {:10.3f}\n", p.model,
                p.kappa_exact, p.kappa_model, p.gamma0_rule / u::deg, p.gamma0_rule_model / u::deg,
@@ -56,8 +56,9 @@ int run(const Options& o) {
 void add_planforms(CLI::App& app, Registry& r) {
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
-      "planforms", "the note's Section IV in simulation: neutral dihedral of the rectangular, "
-                   "elliptic and triangular wings against the rule of thumb");
+      "planforms",
+      "the note's Section IV in simulation: neutral dihedral of the rectangular, "
+      "elliptic and triangular wings against the rule of thumb");
   cmd->add_option("models", o->models,
                   "model files or bundled names; the first is the reference (default: "
                   "cessna150 cessna150-elliptic cessna150-triangular)");

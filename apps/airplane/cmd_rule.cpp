@@ -29,11 +29,12 @@ int run(const Options& o) {
              r.gamma0_eq17_as_printed / u::deg);
   fmt::print("  eq. (17) with b = 33.3 ft:          Gamma0 = {:.3f} deg\n",
              r.gamma0_eq17_note_span / u::deg);
-  fmt::print("  eq. (17) with the model's b = {:.2f} ft: Gamma0 = {:.3f} deg\n", r.model.span / u::ft,
-             r.gamma0_eq17_with_model_span / u::deg);
+  fmt::print("  eq. (17) with the model's b = {:.2f} ft: Gamma0 = {:.3f} deg\n",
+             r.model.span / u::ft, r.gamma0_eq17_with_model_span / u::deg);
   int wing_panels = 0;
   for (const Panel& p : m.airframe.panels)
-    wing_panels += m.airframe.surfaces[static_cast<std::size_t>(p.surface)].role == SurfaceRole::wing;
+    wing_panels +=
+        m.airframe.surfaces[static_cast<std::size_t>(p.surface)].role == SurfaceRole::wing;
   fmt::print("  {}: kappa {:.6f} (its {} wing panels), b {:.2f} ft, l_f {:.3f} ft,\n",
              m.airframe.name, r.model.kappa, wing_panels, r.model.span / u::ft,
              r.model.fin_arm / u::ft);

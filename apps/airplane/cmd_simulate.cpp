@@ -1,9 +1,9 @@
 // airplane simulate: fly the nonlinear model and write its history as CSV.
 
+#include <fmt/format.h>
+
 #include <iostream>
 #include <memory>
-
-#include <fmt/format.h>
 
 #include "cli.hpp"
 #include "interrupt.hpp"
@@ -65,9 +65,10 @@ int run(const Options& o) {
     ++rows;
     // A full disk ends the flight at once, not after it has been flown to the end.
     if (!out)
-      throw RuntimeFailure(fmt::format("simulate: writing the history to {} failed at t = "
-                                       "{:.6g} s (is the disk full?)",
-                                       file ? o.output : std::string("stdout"), t));
+      throw RuntimeFailure(
+          fmt::format("simulate: writing the history to {} failed at t = "
+                      "{:.6g} s (is the disk full?)",
+                      file ? o.output : std::string("stdout"), t));
   });
   // A flight that stopped early, or was interrupted, keeps its complete history up to the
   // stop: every row whole, the file under its final name only once it is all written.
@@ -104,8 +105,8 @@ int run(const Options& o) {
     return interrupt_exit_status(interrupt.signal_number());
   }
   if (!r.ok()) {
-    fmt::print(stderr, "airplane: simulate: {}; the history up to then ({} rows) {}\n",
-               r.message, rows, file ? fmt::format("is in {}", o.output) : "was written");
+    fmt::print(stderr, "airplane: simulate: {}; the history up to then ({} rows) {}\n", r.message,
+               rows, file ? fmt::format("is in {}", o.output) : "was written");
     return 1;
   }
   return 0;
@@ -116,8 +117,9 @@ int run(const Options& o) {
 void add_simulate(CLI::App& app, Registry& r) {
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
-      "simulate", "fly the nonlinear model and write its history as CSV (the note's run by "
-                  "default: trim, 1 deg sideslip, 100 s, dt 0.01 s, the note's Euler scheme)");
+      "simulate",
+      "fly the nonlinear model and write its history as CSV (the note's run by "
+      "default: trim, 1 deg sideslip, 100 s, dt 0.01 s, the note's Euler scheme)");
   add_model_options(cmd, o->model);
   add_altitude_option(cmd, o->altitude_ft);
   CLI::Option* sideslip =

@@ -2,11 +2,11 @@
 // any other number of the model, --param), and find the dihedral of neutral spiral stability.
 // --shard K/N runs one of N disjoint slices of the cases, for sweeps spread over machines.
 
+#include <fmt/format.h>
+
 #include <future>
 #include <iostream>
 #include <memory>
-
-#include <fmt/format.h>
 
 #include "cli.hpp"
 #include "interrupt.hpp"
@@ -46,9 +46,9 @@ struct Plan {
 // bad input is found here, before any case runs.
 Plan plan_of(const Options& o, const AirframeSpec& file, const std::vector<Override>& base,
              const Shard& shard) {
-  const std::size_t max_cases =
-      shard.count == 1 ? max_cases_per_run
-                       : std::min(max_cases_total, max_cases_per_run * shard.count);
+  const std::size_t max_cases = shard.count == 1
+                                    ? max_cases_per_run
+                                    : std::min(max_cases_total, max_cases_per_run * shard.count);
   Plan p;
   std::vector<double> all;
   if (o.param.empty()) {
@@ -70,10 +70,10 @@ Plan plan_of(const Options& o, const AirframeSpec& file, const std::vector<Overr
   }
   const std::size_t begin = shard.begin(all.size()), end = shard.end(all.size());
   if (end - begin > max_cases_per_run)
-    throw InputError({"--shard"}, fmt::format("shard {}/{} holds {} cases; at most {} are "
-                                              "allowed in one run (use more shards)",
-                                              shard.index, shard.count, end - begin,
-                                              max_cases_per_run));
+    throw InputError({"--shard"},
+                     fmt::format("shard {}/{} holds {} cases; at most {} are "
+                                 "allowed in one run (use more shards)",
+                                 shard.index, shard.count, end - begin, max_cases_per_run));
   for (std::size_t i = begin; i < end; ++i) {
     std::vector<Override> c = base;
     if (p.dihedral) {
@@ -114,7 +114,8 @@ void print_table(const AirframeSpec& model, const Plan& p, const std::vector<Cas
     if (!p.dihedral) {
       if (c.neutral.found)
         fmt::print("  {:8.2f} deg", c.neutral.dihedral / u::deg);
-      else fmt::print("  not found");
+      else
+        fmt::print("  not found");
     }
     fmt::print("\n");
   }
@@ -157,8 +158,10 @@ int run(const Options& o) {
   }
   const bool interrupted = interrupt.interrupted();
   NeutralDihedral n;
-  if (beside.valid()) n = beside.get();
-  else if (plan.dihedral && !interrupted) n = find_neutral();
+  if (beside.valid())
+    n = beside.get();
+  else if (plan.dihedral && !interrupted)
+    n = find_neutral();
 
   // Only the first shard carries the CSV header, so that `cat` joins the shards.
   const bool header = shard.index == 1;
@@ -204,9 +207,10 @@ int run(const Options& o) {
 void add_sweep(CLI::App& app, Registry& r) {
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
-      "sweep", "fly and linearise the model for a range of dihedral angles (the note's Fig. 4), "
-               "or of any number of the model (--param), and find the dihedral of neutral "
-               "spiral stability");
+      "sweep",
+      "fly and linearise the model for a range of dihedral angles (the note's Fig. 4), "
+      "or of any number of the model (--param), and find the dihedral of neutral "
+      "spiral stability");
   cmd->add_option("model", o->model,
                   "model file, or the name of a bundled model (default: cessna150)");
   CLI::Option* dihedral =
@@ -223,8 +227,7 @@ void add_sweep(CLI::App& app, Registry& r) {
                   "K/N: run only the K-th of N equal, disjoint slices of the cases (K = 1 ... N); "
                   "the N outputs concatenate into the whole sweep (default 1/1)");
   CLI::Option* json = cmd->add_flag("--json", o->json, "print one JSON object on stdout");
-  cmd->add_flag("--csv", o->csv,
-                "print the cases as CSV on stdout (the header only in shard 1)")
+  cmd->add_flag("--csv", o->csv, "print the cases as CSV on stdout (the header only in shard 1)")
       ->excludes(json);
   cmd->add_option("-o,--output", o->output, "also write the cases as CSV to FILE")
       ->check(output_file());

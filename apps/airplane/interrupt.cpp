@@ -56,9 +56,12 @@ int InterruptGuard::signal_number() const { return received.load(); }
 
 const char* InterruptGuard::signal_name() const {
   switch (received.load()) {
-    case SIGINT: return "SIGINT";
-    case SIGTERM: return "SIGTERM";
-    default: return "";
+    case SIGINT:
+      return "SIGINT";
+    case SIGTERM:
+      return "SIGTERM";
+    default:
+      return "";
   }
 }
 

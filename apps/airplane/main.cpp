@@ -1,17 +1,18 @@
 // airplane: the command-line program. Thin: parse arguments, call the library, print.
 
-#include <cstdio>
-#include <string>
+#include <fmt/format.h>
 
 #include <CLI/CLI.hpp>
-#include <fmt/format.h>
+#include <cstdio>
+#include <string>
 
 #include "cli.hpp"
 
 int main(int argc, char** argv) {
   using namespace airplane;
-  CLI::App app{"airplane: a six-degree-of-freedom simulator of airframes made of point masses "
-               "and flat aerodynamic panels, after the note \"Dihedral for Spiral Stability\""};
+  CLI::App app{
+      "airplane: a six-degree-of-freedom simulator of airframes made of point masses "
+      "and flat aerodynamic panels, after the note \"Dihedral for Spiral Stability\""};
   app.set_version_flag("--version", std::string("airplane ") + AIRPLANE_VERSION);
   app.require_subcommand(1);
   // Parse errors read like every other error, and say where the options are described.

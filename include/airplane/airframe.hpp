@@ -23,14 +23,14 @@ namespace airplane {
 
 /// One compiled flat aerodynamic panel, everything relative to the CG in body axes.
 struct Panel {
-  Vec3 r_cg_b;       ///< c.p. relative to the CG, m
-  Vec3 e_chord_b;    ///< unit, along the chord towards the leading edge
-  Vec3 e_normal_b;   ///< unit, normal to the chord: lift direction at zero angle of attack
-  Vec3 e_span_b;     ///< e_chord x e_normal: the axis about which cm > 0 turns the nose up
-  double area;       ///< m^2
-  double chord;      ///< m (mean chord of the strip)
-  int airfoil;       ///< index into Airframe::airfoils
-  int surface;       ///< index into Airframe::surfaces
+  Vec3 r_cg_b;          ///< c.p. relative to the CG, m
+  Vec3 e_chord_b;       ///< unit, along the chord towards the leading edge
+  Vec3 e_normal_b;      ///< unit, normal to the chord: lift direction at zero angle of attack
+  Vec3 e_span_b;        ///< e_chord x e_normal: the axis about which cm > 0 turns the nose up
+  double area;          ///< m^2
+  double chord;         ///< m (mean chord of the strip)
+  int airfoil;          ///< index into Airframe::airfoils
+  int surface;          ///< index into Airframe::surfaces
   double span_station;  ///< m, distance of the c.p. from its surface's root along the span
 };
 
@@ -38,16 +38,16 @@ struct Panel {
 struct SurfaceInfo {
   std::string name;
   SurfaceRole role;
-  double area;            ///< m^2: as specified (both sides if mirrored, one copy if paired)
-  double span;            ///< m: as specified
-  double dihedral;        ///< rad
-  double incidence;       ///< rad
+  double area;       ///< m^2: as specified (both sides if mirrored, one copy if paired)
+  double span;       ///< m: as specified
+  double dihedral;   ///< rad
+  double incidence;  ///< rad
   bool mirror;
   bool opposed_pair;
   Planform planform;
   int first_panel;
   int panel_count;
-  Vec3 cp_cg_b;           ///< area-weighted mean c.p. relative to the CG, m
+  Vec3 cp_cg_b;  ///< area-weighted mean c.p. relative to the CG, m
 };
 
 struct Wrench;
@@ -64,22 +64,22 @@ using AeroFunction = Wrench (*)(const Airframe& airframe, const Vec3& v_b, const
 /// and never change it, so one Airframe can serve many threads.
 struct Airframe {
   std::string name;
-  std::string source;          ///< model file it came from (may be empty)
-  double mass;                 ///< kg
-  double inverse_mass;         ///< 1/kg
-  Vec3 cg_datum;               ///< CG in the spec's datum axes, m
-  Mat3 inertia_b;              ///< about the CG, body axes, kg m^2
-  Mat3 inertia_inv_b;          ///< its inverse, 1/(kg m^2)
-  std::vector<PointMass> masses;      ///< every point mass (panel masses included), r about CG
+  std::string source;             ///< model file it came from (may be empty)
+  double mass;                    ///< kg
+  double inverse_mass;            ///< 1/kg
+  Vec3 cg_datum;                  ///< CG in the spec's datum axes, m
+  Mat3 inertia_b;                 ///< about the CG, body axes, kg m^2
+  Mat3 inertia_inv_b;             ///< its inverse, 1/(kg m^2)
+  std::vector<PointMass> masses;  ///< every point mass (panel masses included), r about CG
   std::vector<std::string> mass_names;
   std::vector<Panel> panels;
   std::vector<SurfaceInfo> surfaces;
   std::vector<AirfoilTable> airfoils;
-  double reference_area;       ///< m^2: wing area (sum of role-wing surfaces), else panel area
+  double reference_area;  ///< m^2: wing area (sum of role-wing surfaces), else panel area
   /// m: wing span tip to tip (a wing surface that is not mirrored counts as the right half
   /// of one: twice its root-to-tip span), else sqrt(reference_area)
   double reference_span;
-  double reference_chord;      ///< m: reference_area / reference_span
+  double reference_chord;  ///< m: reference_area / reference_span
   /// The aerodynamics stage, chosen by compile(); aero_wrench() calls it.
   AeroFunction aero = nullptr;
   /// The instruction set that aero and derivative() were chosen for.

@@ -9,22 +9,22 @@ namespace airplane {
 
 /// Properties of the standard atmosphere at one altitude. All SI.
 struct AtmosphereState {
-  double temperature_K;        ///< kinetic = molecular-scale temperature below 86 km, K
-  double pressure_Pa;          ///< static pressure, Pa
-  double density_kg_m3;        ///< density, kg/m^3
-  double speed_of_sound_m_s;   ///< speed of sound, m/s
+  double temperature_K;       ///< kinetic = molecular-scale temperature below 86 km, K
+  double pressure_Pa;         ///< static pressure, Pa
+  double density_kg_m3;       ///< density, kg/m^3
+  double speed_of_sound_m_s;  ///< speed of sound, m/s
 };
 
 /// Sea-level standard values (US Standard Atmosphere 1976, Table 2 / Sec. 1.2).
 namespace atmosphere_constants {
-inline constexpr double T0 = 288.15;         // K
-inline constexpr double p0 = 101325.0;       // Pa
-inline constexpr double R_star = 8.31432;    // J/(K mol), the 1976 standard's value
-inline constexpr double M0 = 28.9644e-3;     // kg/mol, mean molecular weight at sea level
-inline constexpr double gamma = 1.40;        // ratio of specific heats
-inline constexpr double r0 = 6356766.0;      // m, effective earth radius for eq. (18)
-inline constexpr double min_altitude_m = -5000.0;    // geometric
-inline constexpr double max_altitude_m = 80000.0;    // geometric
+inline constexpr double T0 = 288.15;               // K
+inline constexpr double p0 = 101325.0;             // Pa
+inline constexpr double R_star = 8.31432;          // J/(K mol), the 1976 standard's value
+inline constexpr double M0 = 28.9644e-3;           // kg/mol, mean molecular weight at sea level
+inline constexpr double gamma = 1.40;              // ratio of specific heats
+inline constexpr double r0 = 6356766.0;            // m, effective earth radius for eq. (18)
+inline constexpr double min_altitude_m = -5000.0;  // geometric
+inline constexpr double max_altitude_m = 80000.0;  // geometric
 }  // namespace atmosphere_constants
 
 /// Standard atmosphere at geometric altitude `altitude_m` (m above mean sea level).

@@ -27,9 +27,10 @@ struct Environment {
 ///   dv_b/dt    = F_b / m + R_nb^T g_n - omega_b x v_b
 ///   domega_b/dt= I^-1 (M_b - omega_b x I omega_b)
 /// with F_b, M_b the aerodynamic wrench about the CG and the density of the US Standard
-/// Atmosphere 1976 at the current altitude (or env.density when set). The quaternion is normalised before it is turned
-/// into a rotation matrix, so the intermediate stages of an integrator may drift off unit norm.
-/// Throws OutsideAtmosphere (error.hpp) when the altitude leaves the atmosphere model (-5 km ... 80 km).
+/// Atmosphere 1976 at the current altitude (or env.density when set). The quaternion is normalised
+/// before it is turned into a rotation matrix, so the intermediate stages of an integrator may
+/// drift off unit norm. Throws OutsideAtmosphere (error.hpp) when the altitude leaves the
+/// atmosphere model (-5 km ... 80 km).
 StateDerivative derivative(const Airframe& airframe, const State& x, const Environment& env = {});
 
 /// Net force and moment about the CG (aerodynamics plus gravity), body axes, at state x.

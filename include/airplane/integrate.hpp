@@ -49,10 +49,10 @@ struct Tolerance {
 /// step as the first of the next (7 slopes for the first step, 6 for every other) and takes
 /// its outputs from the step's continuous extension of order 4.
 struct AdaptiveStep {
-  State state;       ///< the new state if accepted (else the old one)
+  State state;  ///< the new state if accepted (else the old one)
   bool accepted;
-  double error;      ///< scaled RMS error estimate (accepted when <= 1)
-  double h_next;     ///< proposed next step, s
+  double error;   ///< scaled RMS error estimate (accepted when <= 1)
+  double h_next;  ///< proposed next step, s
 };
 AdaptiveStep step_dopri5(const Airframe& af, const State& x, double h, const Tolerance& tol,
                          const Environment& env = {});
@@ -63,11 +63,11 @@ struct FlightOptions {
   /// s: the step (fixed methods) or the output interval (adaptive: the outputs are
   /// interpolated, and the steps do not end on them)
   double dt = 0.01;
-  double duration = 100.0; ///< s
-  long long every = 1;     ///< observe every N steps (adaptive: every N output intervals)
-  Tolerance tolerance;     ///< for Method::dopri5
-  double ground_altitude = 0.0;   ///< m: the flight stops when the CG goes below this
-  double min_airspeed = 1.0;      ///< m/s: an airframe with panels stops below this airspeed
+  double duration = 100.0;       ///< s
+  long long every = 1;           ///< observe every N steps (adaptive: every N output intervals)
+  Tolerance tolerance;           ///< for Method::dopri5
+  double ground_altitude = 0.0;  ///< m: the flight stops when the CG goes below this
+  double min_airspeed = 1.0;     ///< m/s: an airframe with panels stops below this airspeed
   /// An airframe with panels stops at this Mach number: the airfoil tables are low-speed data
   /// and the calibrated-airspeed relation of the output is subsonic.
   double max_mach = 1.0;
@@ -108,12 +108,12 @@ std::optional<FlightStop> check_envelope(const Airframe& af, const State& x, dou
 
 struct FlightResult {
   StopReason reason = StopReason::completed;
-  double t = 0.0;              ///< time reached, s
-  State state;                 ///< state at t (the last finite one)
-  long long steps = 0;         ///< accepted steps
-  long long rejected = 0;      ///< rejected steps (adaptive only)
-  long long evaluations = 0;   ///< derivative evaluations
-  std::string message;         ///< why it stopped early, with the time (empty if completed)
+  double t = 0.0;             ///< time reached, s
+  State state;                ///< state at t (the last finite one)
+  long long steps = 0;        ///< accepted steps
+  long long rejected = 0;     ///< rejected steps (adaptive only)
+  long long evaluations = 0;  ///< derivative evaluations
+  std::string message;        ///< why it stopped early, with the time (empty if completed)
   bool ok() const { return reason == StopReason::completed; }
 };
 

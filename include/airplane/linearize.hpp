@@ -6,10 +6,9 @@
 /// not depend on them), and the air density is held at its trim value (the flights' slow
 /// change of density with altitude is not part of the linear model).
 
+#include <Eigen/Core>
 #include <array>
 #include <string>
-
-#include <Eigen/Core>
 
 #include "airplane/airframe.hpp"
 #include "airplane/dynamics.hpp"
@@ -42,10 +41,10 @@ using LinearVector = Eigen::Matrix<double, linear_state_count, 1>;
 
 /// The linear model d(dx)/dt = A dx about `reference`.
 struct Linearization {
-  State reference;    ///< the state linearised about (a trim, heading north)
-  double density;     ///< kg/m^3, held fixed
-  LinearMatrix A;     ///< SI units of linear_states
-  double residual;    ///< |f(reference)| of the tangent dynamics: 0 at an exact equilibrium
+  State reference;  ///< the state linearised about (a trim, heading north)
+  double density;   ///< kg/m^3, held fixed
+  LinearMatrix A;   ///< SI units of linear_states
+  double residual;  ///< |f(reference)| of the tangent dynamics: 0 at an exact equilibrium
 };
 
 /// The state at tangent offset dx from `reference`.

@@ -4,11 +4,10 @@
 /// Quaternions are Eigen's (Hamilton convention, coefficients stored x,y,z,w); the library
 /// always constructs and reads them scalar-first through Eigen's named accessors.
 
-#include <cmath>
-#include <functional>
-
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <cmath>
+#include <functional>
 
 namespace airplane {
 
@@ -101,7 +100,6 @@ double find_root(const std::function<double(double)>& f, double a, double b, dou
 
 /// int_a^b f(x) dx by adaptive Gauss-Kronrod (7-15) quadrature to absolute error `tol`;
 /// copes with square-root end points such as those of an elliptic lift distribution.
-double quadrature(const std::function<double(double)>& f, double a, double b,
-                  double tol = 1e-13);
+double quadrature(const std::function<double(double)>& f, double a, double b, double tol = 1e-13);
 
 }  // namespace airplane

@@ -33,8 +33,8 @@ struct Mode {
   double time_to_half;              ///< ln 2 / -Re(lambda), s, when it decays; else NaN
   double time_to_double;            ///< ln 2 / Re(lambda), s, when it grows; else NaN
   bool oscillatory;
-  bool stable;                      ///< Re(lambda) < 0
-  double lateral_share;             ///< of the dimensionless eigenvector, 0 ... 1
+  bool stable;           ///< Re(lambda) < 0
+  double lateral_share;  ///< of the dimensionless eigenvector, 0 ... 1
   /// The eigenvector in the units of linear_states, scaled so that its largest
   /// dimensionless component is 1 (real and positive).
   LinearModeVector eigenvector;

@@ -6,7 +6,7 @@
 #include "airplane/airplane.hpp"
 #include "airplane/report/json.hpp"
 #include "airplane/report/paper.hpp"
-#include "airplane/report/template.hpp"
 #include "airplane/report/plot.hpp"
 #include "airplane/report/sweep_csv.hpp"
+#include "airplane/report/template.hpp"
 #include "airplane/report/three_view.hpp"

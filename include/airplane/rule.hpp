@@ -36,11 +36,11 @@ double rule_gamma0(double kappa, double span, double fin_arm, double alpha_w, do
 /// the wing's incidence) above the zero lift of the wing's airfoil.
 struct ModelRule {
   double kappa;
-  double span;        ///< m
-  double fin_arm;     ///< m
-  double alpha_w;     ///< rad, trimmed wing angle of attack
-  double alpha_w0;    ///< rad, zero lift of the wing's section
-  double gamma0;      ///< rad
+  double span;      ///< m
+  double fin_arm;   ///< m
+  double alpha_w;   ///< rad, trimmed wing angle of attack
+  double alpha_w0;  ///< rad, zero lift of the wing's section
+  double gamma0;    ///< rad
 };
 ModelRule model_rule(const Airframe& airframe, const TrimResult& trim);
 
@@ -61,10 +61,10 @@ LateralDerivatives lateral_derivatives(const Airframe& airframe, const TrimResul
 ///   eq. (12) dL_beta/dGamma = -(1/8) C_Lw_alpha rho S b V^2,
 ///   eq. (10) N_r / N_beta = -l_f / V.
 struct NoteDerivatives {
-  double CLw, CLw_alpha;     ///< wing lift coefficient and slope (per rad)
-  double L_r;                ///< N m s
-  double dL_beta_dGamma;     ///< N m per rad of sideslip per rad of dihedral
-  double N_r_over_N_beta;    ///< s
+  double CLw, CLw_alpha;   ///< wing lift coefficient and slope (per rad)
+  double L_r;              ///< N m s
+  double dL_beta_dGamma;   ///< N m per rad of sideslip per rad of dihedral
+  double N_r_over_N_beta;  ///< s
 };
 NoteDerivatives note_derivatives(const Airframe& airframe, const TrimResult& trim);
 

@@ -66,17 +66,17 @@ struct PointMassSpec {
 struct SurfaceSpec {
   std::string name;
   SurfaceRole role = SurfaceRole::other;
-  std::string airfoil;           ///< name of an airfoil of the spec
-  Vec3 root = Vec3::Zero();      ///< m, root quarter-chord point, datum axes
-  double span = 0.0;             ///< m: tip to tip when mirrored, root to tip otherwise
-  double area = 0.0;             ///< m^2: both sides when mirrored; one copy of an opposed pair
-  int strips = 1;                ///< strips per side
+  std::string airfoil;       ///< name of an airfoil of the spec
+  Vec3 root = Vec3::Zero();  ///< m, root quarter-chord point, datum axes
+  double span = 0.0;         ///< m: tip to tip when mirrored, root to tip otherwise
+  double area = 0.0;         ///< m^2: both sides when mirrored; one copy of an opposed pair
+  int strips = 1;            ///< strips per side
   Planform planform = Planform::rectangular;
-  double incidence = 0.0;        ///< rad, leading edge up about the spanwise axis
-  double dihedral = 0.0;         ///< rad, tip up (rotation of each half about the x axis)
-  bool mirror = true;            ///< also build the left half (y -> -y)
-  bool opposed_pair = false;     ///< superpose each panel with a copy facing the other way
-  std::vector<double> strip_mass;///< kg per strip of one side, at the strip's c.p. (may be empty)
+  double incidence = 0.0;          ///< rad, leading edge up about the spanwise axis
+  double dihedral = 0.0;           ///< rad, tip up (rotation of each half about the x axis)
+  bool mirror = true;              ///< also build the left half (y -> -y)
+  bool opposed_pair = false;       ///< superpose each panel with a copy facing the other way
+  std::vector<double> strip_mass;  ///< kg per strip of one side, at the strip's c.p. (may be empty)
   /// The vortex lattice's discretisation, independent of `strips` (which places the masses
   /// and the strip theory's panels): spanwise strips per side and chordwise elements (0: the
   /// defaults, default_lattice_strips() and default_lattice_chordwise), and their spacing.
@@ -93,11 +93,11 @@ struct PanelSpec {
   std::string name;
   SurfaceRole role = SurfaceRole::other;
   std::string airfoil;
-  Vec3 position = Vec3::Zero();  ///< m, c.p., datum axes
-  double area = 0.0;             ///< m^2
-  double chord = 0.0;            ///< m
-  Vec3 chord_axis = Vec3::UnitX();   ///< unit, towards the leading edge, datum axes
-  Vec3 normal_axis = -Vec3::UnitZ(); ///< unit, the lift direction at zero angle of attack
+  Vec3 position = Vec3::Zero();       ///< m, c.p., datum axes
+  double area = 0.0;                  ///< m^2
+  double chord = 0.0;                 ///< m
+  Vec3 chord_axis = Vec3::UnitX();    ///< unit, towards the leading edge, datum axes
+  Vec3 normal_axis = -Vec3::UnitZ();  ///< unit, the lift direction at zero angle of attack
   /// rad: the angles the axes were made from with panel_axes(), so that an edit of one keeps
   /// the other; unused when `explicit_axes`.
   double incidence = 0.0, dihedral = 0.0;
@@ -112,15 +112,15 @@ struct PanelSpec {
 struct AirfoilSpec {
   std::string name;
   std::shared_ptr<const AirfoilTable> table;
-  SourceLocation where;          ///< the item in its file
-  SourceLocation name_where;     ///< its name's value (empty: use `where`)
+  SourceLocation where;       ///< the item in its file
+  SourceLocation name_where;  ///< its name's value (empty: use `where`)
 };
 
 /// The airframe as written in a model file, converted to SI.
 struct AirframeSpec {
   std::string name;
   std::string description;
-  SourceLocation where;  ///< the model file
+  SourceLocation where;                       ///< the model file
   AeroModel aerodynamics = AeroModel::strip;  ///< [model] aerodynamics
   std::vector<AirfoilSpec> airfoils;
   std::vector<PointMassSpec> masses;

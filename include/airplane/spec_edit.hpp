@@ -9,8 +9,8 @@
 #include <cstddef>
 #include <vector>
 
-#include "airplane/spec.hpp"
 #include "airplane/error.hpp"
+#include "airplane/spec.hpp"
 
 namespace airplane {
 

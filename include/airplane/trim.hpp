@@ -20,21 +20,21 @@ namespace airplane {
 
 /// The trimmed glide.
 struct TrimResult {
-  double altitude;     ///< m (geometric)
-  double alpha;        ///< body angle of attack, rad
-  double gamma;        ///< flight-path angle, rad (negative: descending)
-  double theta;        ///< pitch attitude alpha + gamma, rad
-  double tas;          ///< true airspeed, m/s
-  double cas;          ///< calibrated airspeed, m/s
-  double eas;          ///< equivalent airspeed, m/s
-  double q;            ///< dynamic pressure, Pa
-  double cl;           ///< airframe lift coefficient on the reference (wing) area
-  double cd;           ///< airframe drag coefficient on the reference area
-  double cm_alpha;     ///< dCm/dalpha at trim, 1/rad (negative: statically stable)
-  double cl_alpha;     ///< dCL/dalpha at trim, 1/rad
-  double static_margin;///< -cm_alpha / cl_alpha, fraction of the reference chord
-  double residual;     ///< max(|sum F| / W, |sum M| / (W c_ref)) at the trimmed state
-  State state;         ///< the trimmed state: wings level, heading north, at `altitude`
+  double altitude;       ///< m (geometric)
+  double alpha;          ///< body angle of attack, rad
+  double gamma;          ///< flight-path angle, rad (negative: descending)
+  double theta;          ///< pitch attitude alpha + gamma, rad
+  double tas;            ///< true airspeed, m/s
+  double cas;            ///< calibrated airspeed, m/s
+  double eas;            ///< equivalent airspeed, m/s
+  double q;              ///< dynamic pressure, Pa
+  double cl;             ///< airframe lift coefficient on the reference (wing) area
+  double cd;             ///< airframe drag coefficient on the reference area
+  double cm_alpha;       ///< dCm/dalpha at trim, 1/rad (negative: statically stable)
+  double cl_alpha;       ///< dCL/dalpha at trim, 1/rad
+  double static_margin;  ///< -cm_alpha / cl_alpha, fraction of the reference chord
+  double residual;       ///< max(|sum F| / W, |sum M| / (W c_ref)) at the trimmed state
+  State state;           ///< the trimmed state: wings level, heading north, at `altitude`
 };
 
 /// Trims `airframe` at `altitude_m` (geometric, m) in `env`: its gravity g sets the weight,

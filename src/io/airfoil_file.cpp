@@ -36,10 +36,11 @@ std::vector<Field> split(std::string_view line) {
   std::size_t start = 0;
   while (true) {
     const std::size_t comma = line.find(',', start);
-    const std::string_view raw =
-        line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start);
+    const std::string_view raw = line.substr(
+        start, comma == std::string_view::npos ? std::string_view::npos : comma - start);
     const std::size_t lead = raw.find_first_not_of(" \t\r");
-    const auto column = static_cast<std::uint32_t>(start + (lead == std::string_view::npos ? 0 : lead) + 1);
+    const auto column =
+        static_cast<std::uint32_t>(start + (lead == std::string_view::npos ? 0 : lead) + 1);
     out.push_back({trim(raw), column});
     if (comma == std::string_view::npos) break;
     start = comma + 1;
@@ -78,30 +79,37 @@ AirfoilTable parse_airfoil_csv(std::string_view text, const std::string& file_la
       bool seen[4] = {false, false, false, false};
       for (const Field& f : fields) {
         Column c;
-        if (f.text == "alpha_deg") { c = Column::alpha; alpha_unit = units::deg; }
-        else if (f.text == "alpha_rad") { c = Column::alpha; alpha_unit = 1.0; }
-        else if (f.text == "cl") c = Column::cl;
-        else if (f.text == "cd") c = Column::cd;
-        else if (f.text == "cm") c = Column::cm;
+        if (f.text == "alpha_deg") {
+          c = Column::alpha;
+          alpha_unit = units::deg;
+        } else if (f.text == "alpha_rad") {
+          c = Column::alpha;
+          alpha_unit = 1.0;
+        } else if (f.text == "cl")
+          c = Column::cl;
+        else if (f.text == "cd")
+          c = Column::cd;
+        else if (f.text == "cm")
+          c = Column::cm;
         else if (f.text == "alpha")
           throw InputError({file_label, line_no, f.column},
                            "column 'alpha' has no unit: expected alpha_deg or alpha_rad");
         else
-          throw InputError({file_label, line_no, f.column},
-                           fmt::format("expected a header '{}', found the column '{}'",
-                                       header_hint, f.text));
+          throw InputError(
+              {file_label, line_no, f.column},
+              fmt::format("expected a header '{}', found the column '{}'", header_hint, f.text));
         if (seen[static_cast<int>(c)])
           throw InputError({file_label, line_no, f.column},
                            fmt::format("column '{}' appears twice in the header", f.text));
         seen[static_cast<int>(c)] = true;
         columns.push_back(c);
       }
-      for (auto [c, label] : {std::pair{Column::alpha, "alpha_deg"}, {Column::cl, "cl"},
-                              {Column::cd, "cd"}}) {
+      for (auto [c, label] :
+           {std::pair{Column::alpha, "alpha_deg"}, {Column::cl, "cl"}, {Column::cd, "cd"}}) {
         if (!seen[static_cast<int>(c)])
-          throw InputError({file_label, line_no, 0},
-                           fmt::format("the header lacks the column '{}' (expected '{}')",
-                                       label, header_hint));
+          throw InputError(
+              {file_label, line_no, 0},
+              fmt::format("the header lacks the column '{}' (expected '{}')", label, header_hint));
       }
       has_cm = seen[static_cast<int>(Column::cm)];
       continue;
@@ -130,34 +138,39 @@ AirfoilTable parse_airfoil_csv(std::string_view text, const std::string& file_la
         throw InputError({file_label, line_no, f.column},
                          fmt::format("expected a finite number, found '{}'", f.text));
       switch (columns[k]) {
-        case Column::alpha: alpha.push_back(v * alpha_unit); break;
-        case Column::cl: cl.push_back(v); break;
+        case Column::alpha:
+          alpha.push_back(v * alpha_unit);
+          break;
+        case Column::cl:
+          cl.push_back(v);
+          break;
         case Column::cd:
           if (v < 0.0)
             throw InputError({file_label, line_no, f.column},
                              fmt::format("expected a drag coefficient cd >= 0, found {}", v));
           cd.push_back(v);
           break;
-        case Column::cm: cm.push_back(v); break;
+        case Column::cm:
+          cm.push_back(v);
+          break;
       }
     }
     const std::size_t n = alpha.size();
     if (n >= 2 && !(alpha[n - 1] > alpha[n - 2]))
-      throw InputError({file_label, line_no, 0},
-                       fmt::format("expected alpha to increase strictly, found {} after {} "
-                                   "(line {})",
-                                   alpha[n - 1] / alpha_unit, alpha[n - 2] / alpha_unit,
-                                   row_line.back()));
+      throw InputError(
+          {file_label, line_no, 0},
+          fmt::format("expected alpha to increase strictly, found {} after {} "
+                      "(line {})",
+                      alpha[n - 1] / alpha_unit, alpha[n - 2] / alpha_unit, row_line.back()));
     row_line.push_back(line_no);
   }
 
   if (columns.empty())
-    throw InputError({file_label},
-                     fmt::format("the table is empty: expected a header '{}' and rows",
-                                 header_hint));
+    throw InputError(
+        {file_label},
+        fmt::format("the table is empty: expected a header '{}' and rows", header_hint));
   if (alpha.size() < 2)
-    throw InputError({file_label},
-                     fmt::format("expected at least 2 rows, found {}", alpha.size()));
+    throw InputError({file_label}, fmt::format("expected at least 2 rows, found {}", alpha.size()));
   constexpr double pi = std::numbers::pi;
   const std::string unit_name = alpha_unit == 1.0 ? "rad" : "deg";
   if (std::abs(alpha.front() + pi) > 1e-9)

@@ -1,8 +1,7 @@
 #include "airplane/io/atomic_file.hpp"
 
-#include <unistd.h>
-
 #include <fmt/format.h>
+#include <unistd.h>
 
 #include "airplane/error.hpp"
 
@@ -14,8 +13,9 @@ void check_output_path(const fs::path& path) {
   std::error_code ec;
   const fs::path dir = path.parent_path().empty() ? fs::path(".") : path.parent_path();
   if (!fs::is_directory(dir, ec))
-    throw InputError({path.string()},
-                     fmt::format("cannot write here: the folder '{}' does not exist", dir.string()));
+    throw InputError(
+        {path.string()},
+        fmt::format("cannot write here: the folder '{}' does not exist", dir.string()));
   if (fs::is_directory(path, ec))
     throw InputError({path.string()}, "cannot write here: expected a file name, found a folder");
 }
@@ -39,8 +39,7 @@ AtomicFile::AtomicFile(fs::path final_path) : final_(std::move(final_path)) {
   temp_ = final_;
   temp_ += fmt::format(".tmp-{}-{}", ::getpid(), reinterpret_cast<std::uintptr_t>(this));
   out_.open(temp_, std::ios::binary | std::ios::trunc);
-  if (!out_)
-    throw InputError({final_.string()}, "cannot write here: the file cannot be created");
+  if (!out_) throw InputError({final_.string()}, "cannot write here: the file cannot be created");
 }
 
 AtomicFile::~AtomicFile() {

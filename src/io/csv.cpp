@@ -1,11 +1,11 @@
 #include "airplane/io/csv.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <iterator>
 #include <limits>
 #include <stdexcept>
-
-#include <fmt/format.h>
 
 #include "airplane/atmosphere.hpp"
 #include "airplane/error.hpp"

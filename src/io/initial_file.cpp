@@ -12,9 +12,10 @@ namespace airplane {
 State parse_initial(std::string_view text, const std::string& file_label) {
   const toml::table root = io::parse_toml(text, file_label);
   if (root.empty())
-    throw InputError({file_label}, "the file is empty: expected an initial state "
-                                   "(velocity_body_ft_s, rates_body_deg_s, euler_deg, "
-                                   "altitude_ft)");
+    throw InputError({file_label},
+                     "the file is empty: expected an initial state "
+                     "(velocity_body_ft_s, rates_body_deg_s, euler_deg, "
+                     "altitude_ft)");
   io::Fields f(root, file_label, "initial state");
   using io::Dimension;
   State x;

@@ -33,12 +33,14 @@ const io::Range& check(SpecSection section, std::string_view name) {
 toml::table parse_toml(std::string_view text, const std::string& label) {
   check_text(text, label);
   if (text.find_first_not_of(" \t\r\n") == std::string_view::npos)
-    throw InputError({label}, "the file is empty: expected a model ([model], [[mass]], "
-                              "[[surface]], [[panel]], [[airfoil]])");
+    throw InputError({label},
+                     "the file is empty: expected a model ([model], [[mass]], "
+                     "[[surface]], [[panel]], [[airfoil]])");
   toml::table root = io::parse_toml(text, label);
   if (root.empty())
-    throw InputError({label}, "the file holds nothing but comments: expected a model ([model], "
-                              "[[mass]], [[surface]], [[panel]], [[airfoil]])");
+    throw InputError({label},
+                     "the file holds nothing but comments: expected a model ([model], "
+                     "[[mass]], [[surface]], [[panel]], [[airfoil]])");
   return root;
 }
 
@@ -49,9 +51,9 @@ std::vector<const toml::table*> items_of(Fields& top, const char* section) {
   if (!n) return out;
   const toml::array* a = n->as_array();
   if (!a || !a->is_array_of_tables())
-    top.fail(*n, section,
-             fmt::format("expected one or more [[{}]] tables, found {}", section,
-                         io::describe(*n)));
+    top.fail(
+        *n, section,
+        fmt::format("expected one or more [[{}]] tables, found {}", section, io::describe(*n)));
   for (const toml::node& e : *a) out.push_back(e.as_table());
   return out;
 }
@@ -127,8 +129,7 @@ PointMassSpec read_mass(const toml::table& t, const std::string& file, std::size
 // A whole number of a surface with the key table's range, or `fallback` when it is absent.
 long long whole(Fields& f, SpecSection section, std::string_view key, long long fallback) {
   const io::Range& r = check(section, key);
-  return f.integer(key, static_cast<long long>(r.lo),
-                   static_cast<long long>(r.hi), fallback);
+  return f.integer(key, static_cast<long long>(r.lo), static_cast<long long>(r.hi), fallback);
 }
 
 SurfaceSpec read_surface(const toml::table& t, const std::string& file, std::size_t index) {
@@ -211,8 +212,8 @@ PanelSpec read_panel(const toml::table& t, const std::string& file, std::size_t 
       a.fail(normal_node, "normal",
              fmt::format("expected a direction perpendicular to the chord, found an angle of "
                          "{:.6g} deg between them",
-                         std::acos(std::clamp(p.chord_axis.dot(p.normal_axis), -1.0, 1.0)) *
-                             180.0 / std::acos(-1.0)));
+                         std::acos(std::clamp(p.chord_axis.dot(p.normal_axis), -1.0, 1.0)) * 180.0 /
+                             std::acos(-1.0)));
     // Remove the rounding-level remainder so that the axes are exactly orthonormal.
     p.normal_axis = (p.normal_axis - p.normal_axis.dot(p.chord_axis) * p.chord_axis).normalized();
   } else {

@@ -1,8 +1,8 @@
 #include "airplane/io/text_file.hpp"
 
-#include <fstream>
-
 #include <fmt/format.h>
+
+#include <fstream>
 
 #include "airplane/error.hpp"
 
@@ -17,7 +17,8 @@ std::size_t utf8_sequence_length(std::string_view text, std::size_t i) {
   if (b0 < 0x80) return 1;
   std::size_t n;
   unsigned lo = 0x80, hi = 0xBF;
-  if (b0 >= 0xC2 && b0 <= 0xDF) n = 2;
+  if (b0 >= 0xC2 && b0 <= 0xDF)
+    n = 2;
   else if (b0 >= 0xE0 && b0 <= 0xEF) {
     n = 3;
     if (b0 == 0xE0) lo = 0xA0;
@@ -62,8 +63,7 @@ std::string read_text_file(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     const bool exists = std::filesystem::exists(path, ec);
-    throw InputError({label}, exists ? "cannot open the file for reading"
-                                     : "no such file");
+    throw InputError({label}, exists ? "cannot open the file for reading" : "no such file");
   }
   // Read in chunks up to the limit, so that a huge or endless file (a device, /proc) is
   // refused instead of exhausting memory.

@@ -13,16 +13,26 @@ namespace airplane::io {
 
 std::string describe(const toml::node& n) {
   switch (n.type()) {
-    case toml::node_type::string: return fmt::format("the string \"{}\"", *n.value<std::string>());
-    case toml::node_type::integer: return fmt::format("the integer {}", *n.value<int64_t>());
-    case toml::node_type::floating_point: return fmt::format("the number {}", *n.value<double>());
-    case toml::node_type::boolean: return *n.value<bool>() ? "true" : "false";
-    case toml::node_type::array: return fmt::format("an array of {}", n.as_array()->size());
-    case toml::node_type::table: return "a table";
-    case toml::node_type::date: return "a date";
-    case toml::node_type::time: return "a time";
-    case toml::node_type::date_time: return "a date-time";
-    default: return "nothing";
+    case toml::node_type::string:
+      return fmt::format("the string \"{}\"", *n.value<std::string>());
+    case toml::node_type::integer:
+      return fmt::format("the integer {}", *n.value<int64_t>());
+    case toml::node_type::floating_point:
+      return fmt::format("the number {}", *n.value<double>());
+    case toml::node_type::boolean:
+      return *n.value<bool>() ? "true" : "false";
+    case toml::node_type::array:
+      return fmt::format("an array of {}", n.as_array()->size());
+    case toml::node_type::table:
+      return "a table";
+    case toml::node_type::date:
+      return "a date";
+    case toml::node_type::time:
+      return "a time";
+    case toml::node_type::date_time:
+      return "a date-time";
+    default:
+      return "nothing";
   }
 }
 
@@ -95,11 +105,12 @@ long long Fields::integer(std::string_view key, long long lo, long long hi, long
   const toml::node* n = get(key);
   if (!n) return fallback;
   if (!n->is_integer())
-    fail(*n, std::string(key), fmt::format("expected a whole number from {} to {}, found {}", lo, hi,
-                                           describe(*n)));
+    fail(*n, std::string(key),
+         fmt::format("expected a whole number from {} to {}, found {}", lo, hi, describe(*n)));
   const long long v = *n->value<int64_t>();
   if (v < lo || v > hi)
-    fail(*n, std::string(key), fmt::format("expected a whole number from {} to {}, found {}", lo, hi, v));
+    fail(*n, std::string(key),
+         fmt::format("expected a whole number from {} to {}, found {}", lo, hi, v));
   return v;
 }
 
@@ -136,18 +147,18 @@ std::optional<std::pair<std::string, double>> Fields::find_unit_key(std::string_
     const std::string_view key = k.str();
     if (key == name)
       fail_at(k, std::string(key),
-           fmt::format("the key has no unit: expected {} (write e.g. {})", dimension_name(d),
-                       names_of(d, name)));
+              fmt::format("the key has no unit: expected {} (write e.g. {})", dimension_name(d),
+                          names_of(d, name)));
     if (key.size() <= prefix.size() || key.substr(0, prefix.size()) != prefix) continue;
     const std::string_view unit = key.substr(prefix.size());
     const auto factor = unit_factor(d, unit);
     if (!factor)
       fail_at(k, std::string(key),
-           fmt::format("unknown unit '{}' for {}: expected {}", unit, dimension_name(d),
-                       names_of(d, name)));
+              fmt::format("unknown unit '{}' for {}: expected {}", unit, dimension_name(d),
+                          names_of(d, name)));
     if (found)
       fail_at(k, std::string(key),
-           fmt::format("{} is already given as '{}'; give it once", name, found->first));
+              fmt::format("{} is already given as '{}'; give it once", name, found->first));
     found.emplace(std::string(key), *factor);
   }
   const std::string units = unit_list(d);
@@ -179,7 +190,8 @@ std::optional<double> Fields::optional_number(std::string_view key, const Range&
   if (!n) return std::nullopt;
   const std::string k(key);
   const double v = number(*n, k);
-  if (!range.contains(v)) fail(*n, k, fmt::format("expected a value {}, found {}", range.phrase, v));
+  if (!range.contains(v))
+    fail(*n, k, fmt::format("expected a value {}, found {}", range.phrase, v));
   return v;
 }
 
@@ -217,7 +229,8 @@ std::optional<std::vector<double>> Fields::optional_list(std::string_view name, 
   for (const toml::node& e : *a) {
     const double si = si_number(e, key->first, key->second);
     if (!range.contains(si))
-      fail(e, key->first, fmt::format("expected values {}, found {}", range.phrase, *e.value<double>()));
+      fail(e, key->first,
+           fmt::format("expected values {}, found {}", range.phrase, *e.value<double>()));
     out.push_back(si);
   }
   return out;
@@ -228,9 +241,11 @@ std::optional<Vec3> Fields::optional_plain_vector(std::string_view key) {
   if (!n) return std::nullopt;
   const toml::array* a = n->as_array();
   if (!a || a->size() != 3)
-    fail(*n, std::string(key), "expected an array of three numbers [x, y, z], found " + describe(*n));
+    fail(*n, std::string(key),
+         "expected an array of three numbers [x, y, z], found " + describe(*n));
   Vec3 out;
-  for (std::size_t i = 0; i < 3; ++i) out(static_cast<Eigen::Index>(i)) = number(*a->get(i), std::string(key));
+  for (std::size_t i = 0; i < 3; ++i)
+    out(static_cast<Eigen::Index>(i)) = number(*a->get(i), std::string(key));
   return out;
 }
 
@@ -248,10 +263,10 @@ void Fields::finish() const {
     // Suggest the nearest known key when the spelling is close.
     const std::string best = nearest_key(key, known_);
     const SourceLocation at = location_of(k.source(), file_);
-    throw InputError(at.line ? at : where(node),
-                     unmasked(fmt::format(
-                         "{}: unknown key '{}'{}", context_, key,
-                         best.empty() ? "" : fmt::format(" (did you mean '{}'?)", best))));
+    throw InputError(
+        at.line ? at : where(node),
+        unmasked(fmt::format("{}: unknown key '{}'{}", context_, key,
+                             best.empty() ? "" : fmt::format(" (did you mean '{}'?)", best))));
   }
 }
 

@@ -39,8 +39,7 @@ class Fields {
 
   /// A quantity written as `<name>_<unit> = number`; returns SI.
   double quantity(std::string_view name, Dimension d, const Range& range);
-  std::optional<double> optional_quantity(std::string_view name, Dimension d,
-                                          const Range& range);
+  std::optional<double> optional_quantity(std::string_view name, Dimension d, const Range& range);
   /// `<name>_<unit> = [x, y, z]`; returns SI.
   Vec3 vector(std::string_view name, Dimension d);
   std::optional<Vec3> optional_vector(std::string_view name, Dimension d);

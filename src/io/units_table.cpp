@@ -36,8 +36,8 @@ constexpr UnitEntry unit_table[] = {
     {Dimension::angular_rate, "rad_s", 1.0},
     {Dimension::inertia, "slug_ft2", units::slug_ft2},
     {Dimension::inertia, "kg_m2", 1.0},
-    {Dimension::inertia, "lb_ft2", units::lb * units::ft2},
-    {Dimension::inertia, "lb_in2", units::lb * units::inch * units::inch},
+    {Dimension::inertia, "lb_ft2", units::lb* units::ft2},
+    {Dimension::inertia, "lb_in2", units::lb* units::inch* units::inch},
 };
 
 }  // namespace

@@ -342,9 +342,9 @@ void sweep_section(Page& page, const NoteReproduction& r) {
   page.table(t, 4);
   Json cases = Json::array();
   for (const CaseResult& c : sweep) cases.push_back(to_json(c, "dihedral_deg"));
-  page.file(
-      "sweep-full.json",
-      dump({{"cases", std::move(cases)}, {"neutral_dihedral_deg", r.neutral.dihedral / u::deg}}) + "\n");
+  page.file("sweep-full.json", dump({{"cases", std::move(cases)},
+                                     {"neutral_dihedral_deg", r.neutral.dihedral / u::deg}}) +
+                                   "\n");
 
   PlotSpec p;
   p.title = "Fig. 4  Effect of dihedral on spiral stability: yaw rate";
@@ -435,14 +435,15 @@ void derivatives_section(Page& page, const NoteReproduction& r) {
   const double neutral = r.neutral.dihedral / u::deg;
   Table chain{
       "gamma0-chain", "From the rule to the simulation: Γ0 step by step", {"step", "Γ0, deg"}, {}};
-  chain.rows = {
-      {"eq. (17) as printed: κ = 2/3, b = 30 ft", rule.gamma0_eq17_as_printed / u::deg},
-      {"with the note's span b = 33.3 ft", rule.gamma0_eq17_note_span / u::deg},
-      {"with the κ of the model's " + wing_strips(r.airframe) + " and its trim",
-       rule.model.gamma0 / u::deg},
-      {"the model's own derivatives, turn flown body-level (θ = 0)", r.turn.level.dihedral / u::deg},
-      {"… in the glide's attitude θ (steady-turn criterion)", r.turn.with_attitude.dihedral / u::deg},
-      {"simulation: spiral eigenvalue = 0", neutral}};
+  chain.rows = {{"eq. (17) as printed: κ = 2/3, b = 30 ft", rule.gamma0_eq17_as_printed / u::deg},
+                {"with the note's span b = 33.3 ft", rule.gamma0_eq17_note_span / u::deg},
+                {"with the κ of the model's " + wing_strips(r.airframe) + " and its trim",
+                 rule.model.gamma0 / u::deg},
+                {"the model's own derivatives, turn flown body-level (θ = 0)",
+                 r.turn.level.dihedral / u::deg},
+                {"… in the glide's attitude θ (steady-turn criterion)",
+                 r.turn.with_attitude.dihedral / u::deg},
+                {"simulation: spiral eigenvalue = 0", neutral}};
   page.table(chain, 4);
 
   const LateralDerivatives &all = r.all, &wing = r.wing, &fin = r.fin;
@@ -478,7 +479,8 @@ void derivatives_section(Page& page, const NoteReproduction& r) {
                         : "");
   page.set("turn_level_deg", fmt::format("{:.2f}", r.turn.level.dihedral / u::deg));
   page.set("attitude_effect",
-           r.turn.with_attitude.dihedral / u::deg <= r.turn.level.dihedral / u::deg ? "lowers" : "raises");
+           r.turn.with_attitude.dihedral / u::deg <= r.turn.level.dihedral / u::deg ? "lowers"
+                                                                                    : "raises");
   page.set("nose", t0.theta < 0 ? "nose-down" : "nose-up");
   page.set("theta_deg", fmt::format("{:.2f}", t0.theta / u::deg));
   page.set("turn_attitude_deg", fmt::format("{:.2f}", r.turn.with_attitude.dihedral / u::deg));
@@ -494,7 +496,8 @@ void planform_section(Page& page, const NoteReproduction& r) {
           {}};
   for (const PlanformResult& p : planforms)
     t.rows.push_back({p.model, std::string(to_string(p.planform)), p.kappa_exact, p.kappa_model,
-                      p.gamma0_rule / u::deg, p.gamma0_rule_model / u::deg, p.neutral.dihedral / u::deg,
+                      p.gamma0_rule / u::deg, p.gamma0_rule_model / u::deg,
+                      p.neutral.dihedral / u::deg,
                       (p.neutral.dihedral / u::deg) / (planforms.front().neutral.dihedral / u::deg),
                       p.kappa_exact / planforms.front().kappa_exact});
   page.table(t, 4);
@@ -516,10 +519,10 @@ void planform_section(Page& page, const NoteReproduction& r) {
 
   double worst = 0.0;
   for (const PlanformResult& pl : planforms)
-    worst = std::max(worst,
-                     std::abs(((pl.neutral.dihedral / u::deg) / (planforms.front().neutral.dihedral / u::deg)) /
-                                  (pl.kappa_exact / planforms.front().kappa_exact) -
-                              1));
+    worst = std::max(worst, std::abs(((pl.neutral.dihedral / u::deg) /
+                                      (planforms.front().neutral.dihedral / u::deg)) /
+                                         (pl.kappa_exact / planforms.front().kappa_exact) -
+                                     1));
   page.set("reference_planform",
            planforms.empty() ? std::string("reference") : to_string(planforms.front().planform));
   page.set("worst_ratio_percent", fmt::format("{:.1f}", 100 * worst));

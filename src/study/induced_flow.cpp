@@ -31,8 +31,7 @@ Coefficients coefficients_at(const AirframeSpec& spec, double dihedral, double a
   const LateralDerivatives d = lateral_derivatives(af, t);
   const double qSb = t.q * af.reference_area * af.reference_span;
   const double rate = qSb * af.reference_span / (2.0 * t.tas);
-  return {{d.L_beta / qSb, d.L_p / rate, d.L_r / rate, d.N_beta / qSb, d.N_p / rate,
-           d.N_r / rate},
+  return {{d.L_beta / qSb, d.L_p / rate, d.L_r / rate, d.N_beta / qSb, d.N_p / rate, d.N_r / rate},
           t.theta};
 }
 
@@ -43,8 +42,8 @@ StabilityDerivatives stability_derivatives(const Airframe& af, const TrimResult&
   const double S = af.reference_area, b = af.reference_span, c = af.reference_chord;
   const double q = 0.5 * rho * V * V;
   // Stability axes of the trim: x_s along the flight path's projection, z_s down.
-  const Vec3 xs0(std::cos(t.alpha), 0, std::sin(t.alpha)), zs0(-std::sin(t.alpha), 0,
-                                                                  std::cos(t.alpha));
+  const Vec3 xs0(std::cos(t.alpha), 0, std::sin(t.alpha)),
+      zs0(-std::sin(t.alpha), 0, std::cos(t.alpha));
   struct C {
     double CL, CY, Cl, Cm, Cn;
   };
@@ -102,8 +101,8 @@ InducedFlow induced_flow(const AirframeSpec& spec, const std::vector<AirframeSpe
   });
   // The chain: each step takes one more group from the lattice. The criterion's sign is
   // flipped so that, like the spiral eigenvalue, it is positive when unstable.
-  const char* changes[] = {"none (strip theory)", "N_beta, N_r", "L_beta", "L_r",
-                           "L_p, N_p", "glide attitude theta"};
+  const char* changes[] = {"none (strip theory)", "N_beta, N_r", "L_beta", "L_r", "L_p, N_p",
+                           "glide attitude theta"};
   for (int step = 0; step < 6; ++step) {
     std::vector<double> e(n);
     for (std::size_t k = 0; k < n; ++k) {

@@ -28,8 +28,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       check(a[i]);
       if (i + 1 < a.size()) check(0.5 * (a[i] + a[i + 1]));
     }
-    for (double x : {-7.0, -std::numbers::pi, 0.0, 1e-300, std::numbers::pi, 10.0, 1e6})
-      check(x);
+    for (double x : {-7.0, -std::numbers::pi, 0.0, 1e-300, std::numbers::pi, 10.0, 1e6}) check(x);
   } catch (const InputError&) {
     // The expected end of bad input.
   }

@@ -15,9 +15,9 @@
 #include <string_view>
 
 #include "airplane/airframe.hpp"
+#include "airplane/bundled_models.hpp"
 #include "airplane/error.hpp"
 #include "airplane/io/model_file.hpp"
-#include "airplane/bundled_models.hpp"
 #include "airplane/io/overrides.hpp"
 #include "airplane/spec_edit.hpp"
 #include "io/toml_parse.hpp"  // the reader's own TOML parsing (internal)

@@ -3,7 +3,6 @@
 // moment about the CG.
 
 #include "airplane/integrate.hpp"
-
 #include "support/test_support.hpp"
 
 namespace airplane::test {

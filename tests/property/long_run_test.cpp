@@ -6,15 +6,14 @@
 
 #include "airplane/integrate.hpp"
 #include "airplane/trim.hpp"
-
 #include "support/test_support.hpp"
 
 namespace airplane::test {
 namespace {
 
 struct Drift {
-  double energy = 0.0;    // worst |E / E0 - 1| over the flight
-  double momentum = 0.0;  // worst |H_n - H_n0| / |H_n0|
+  double energy = 0.0;       // worst |E / E0 - 1| over the flight
+  double momentum = 0.0;     // worst |H_n - H_n0| / |H_n0|
   double energy_1000 = 0.0;  // the same over the first 1,000 s
   bool finite = true;
 };

@@ -1,7 +1,6 @@
-#include "airplane/mass.hpp"
-
 #include <random>
 
+#include "airplane/mass.hpp"
 #include "support/test_support.hpp"
 
 namespace airplane::test {
@@ -26,7 +25,10 @@ TEST(MassProperties, AggregationEqualsTheParallelAxisFormula) {
     // The CG is the mass-weighted mean and the tensor is symmetric positive definite.
     Vec3 m = Vec3::Zero();
     double total = 0.0;
-    for (const PointMass& p : pts) { m += p.mass * p.r; total += p.mass; }
+    for (const PointMass& p : pts) {
+      m += p.mass * p.r;
+      total += p.mass;
+    }
     EXPECT_TRUE(near(mp.mass, total, 1e-14));
     EXPECT_TRUE(near_all(mp.cg, Vec3(m / total), 1e-12, 1e-12));
     EXPECT_TRUE(near_all(mp.inertia, Mat3(mp.inertia.transpose()), 0.0, 1e-12));
@@ -38,8 +40,8 @@ TEST(MassProperties, ProductsOfInertiaCarryTheTensorSign) {
   // Two unit masses at (1, 1, 0) and (-1, -1, 0): CG at the origin, I_xy = -sum m x y = -2.
   const MassProperties mp = mass_properties({{1.0, Vec3(1, 1, 0)}, {1.0, Vec3(-1, -1, 0)}});
   EXPECT_TRUE(near(mp.inertia(0, 1), -2.0, 1e-15));
-  EXPECT_TRUE(near(mp.inertia(0, 0), 2.0, 1e-15));   // y^2 + z^2
-  EXPECT_TRUE(near(mp.inertia(2, 2), 4.0, 1e-15));   // x^2 + y^2
+  EXPECT_TRUE(near(mp.inertia(0, 0), 2.0, 1e-15));  // y^2 + z^2
+  EXPECT_TRUE(near(mp.inertia(2, 2), 4.0, 1e-15));  // x^2 + y^2
 }
 
 }  // namespace airplane::test

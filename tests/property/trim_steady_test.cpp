@@ -5,7 +5,6 @@
 
 #include "airplane/integrate.hpp"
 #include "airplane/trim.hpp"
-
 #include "support/test_support.hpp"
 
 namespace airplane::test {

@@ -51,7 +51,8 @@ TEST(AtmosphereReference, TropopauseDensityAndSoundSpeed) {
 TEST(Atmosphere, IsContinuousAcrossLayerBoundaries) {
   for (double H : {11000.0, 20000.0, 32000.0, 47000.0, 51000.0, 71000.0}) {
     const double z = geometric(H);
-    const AtmosphereState below = standard_atmosphere(z - 1e-6), above = standard_atmosphere(z + 1e-6);
+    const AtmosphereState below = standard_atmosphere(z - 1e-6),
+                          above = standard_atmosphere(z + 1e-6);
     EXPECT_TRUE(near(below.pressure_Pa, above.pressure_Pa, 1e-9));
     EXPECT_TRUE(near(below.temperature_K, above.temperature_K, 1e-9));
   }

@@ -81,13 +81,13 @@ TEST(AvlReference, StabilityDerivativesAtTheGlide) {
   EXPECT_TRUE(near(t.alpha / units::deg, avl.at("Alpha"), 0.0, 0.1));
   EXPECT_TRUE(near(d.CL_alpha, avl.at("CLa"), 0.02));  // +1.4 %
   EXPECT_TRUE(near(d.Cm_alpha, avl.at("Cma"), 0.02));  // -1.0 %
-  EXPECT_TRUE(near(d.CY_beta, avl.at("CYb"), 0.04));  // +2.3 %
-  EXPECT_TRUE(near(d.Cl_beta, avl.at("Clb"), 0.02));  // -0.5 %
-  EXPECT_TRUE(near(d.Cn_beta, avl.at("Cnb"), 0.15));  // +12 %
-  EXPECT_TRUE(near(d.Cl_p, avl.at("Clp"), 0.06));  // +5.2 %
-  EXPECT_TRUE(near(d.Cn_p, avl.at("Cnp"), 0.30));  // +25 %
-  EXPECT_TRUE(near(d.Cl_r, avl.at("Clr"), 0.06));  // +4.5 %
-  EXPECT_TRUE(near(d.Cn_r, avl.at("Cnr"), 0.07));  // +5.2 %
+  EXPECT_TRUE(near(d.CY_beta, avl.at("CYb"), 0.04));   // +2.3 %
+  EXPECT_TRUE(near(d.Cl_beta, avl.at("Clb"), 0.02));   // -0.5 %
+  EXPECT_TRUE(near(d.Cn_beta, avl.at("Cnb"), 0.15));   // +12 %
+  EXPECT_TRUE(near(d.Cl_p, avl.at("Clp"), 0.06));      // +5.2 %
+  EXPECT_TRUE(near(d.Cn_p, avl.at("Cnp"), 0.30));      // +25 %
+  EXPECT_TRUE(near(d.Cl_r, avl.at("Clr"), 0.06));      // +4.5 %
+  EXPECT_TRUE(near(d.Cn_r, avl.at("Cnr"), 0.07));      // +5.2 %
   // Strip theory's C_n_beta is 0.53, nine times AVL's: the lattice is the model that is close.
   EXPECT_LT(std::abs(d.Cn_beta - avl.at("Cnb")), 0.1 * std::abs(0.53 - avl.at("Cnb")));
 }

@@ -3,7 +3,6 @@
 
 #include "airplane/integrate.hpp"
 #include "airplane/trim.hpp"
-
 #include "support/test_support.hpp"
 
 namespace airplane::test {
@@ -24,8 +23,9 @@ TEST(NoteReference, TrimmedLiftCoefficientEqualsTheHandCalculation) {
   EXPECT_TRUE(near(q_hand / units::lbf_ft2, 23.3, 0.0, 0.05));
   EXPECT_TRUE(near(83.0 * units::kt / units::ft_s, 140.1, 0.0, 0.05));
   // Lift balances the weight component normal to the path.
-  EXPECT_TRUE(near(t.cl, af.mass * units::g0 * std::cos(t.gamma) / (t.q * af.reference_area), 1e-12));
-  EXPECT_TRUE(near(t.q / units::lbf_ft2, 23.3, 0.0, 0.25));   // 83 +- 0.4 kn
+  EXPECT_TRUE(
+      near(t.cl, af.mass * units::g0 * std::cos(t.gamma) / (t.q * af.reference_area), 1e-12));
+  EXPECT_TRUE(near(t.q / units::lbf_ft2, 23.3, 0.0, 0.25));  // 83 +- 0.4 kn
   EXPECT_TRUE(near(t.cl, 0.437, 0.0, 0.005));
 }
 
@@ -47,7 +47,7 @@ TEST(NoteReference, SpiralDivergesWithoutDihedralAndNotWithEight) {
   ASSERT_EQ(flat.size(), 2u);
   ASSERT_EQ(eight.size(), 2u);
   EXPECT_GT(flat[0], 0.0);
-  EXPECT_GT(flat[1], 2.0 * flat[0]);                 // diverging
+  EXPECT_GT(flat[1], 2.0 * flat[0]);                  // diverging
   EXPECT_LT(std::abs(eight[1]), std::abs(eight[0]));  // decaying
   EXPECT_LT(std::abs(eight[1]), 0.1 * flat[1]);
 }

@@ -18,8 +18,8 @@ inline ::testing::AssertionResult near(double actual, double expected, double re
   const double err = std::abs(actual - expected);
   if (err <= abs_tol + rel_tol * std::abs(expected)) return ::testing::AssertionSuccess();
   return ::testing::AssertionFailure()
-         << "actual " << actual << " vs expected " << expected << ": error " << err
-         << " exceeds " << abs_tol << " + " << rel_tol << " * |expected|";
+         << "actual " << actual << " vs expected " << expected << ": error " << err << " exceeds "
+         << abs_tol << " + " << rel_tol << " * |expected|";
 }
 
 /// Componentwise near() of two vectors or matrices.

@@ -1,12 +1,12 @@
 #include "airplane/aero.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <fstream>
 #include <limits>
 #include <numbers>
 #include <random>
-
-#include <fmt/format.h>
 
 #include "panel_arrays.hpp"
 #include "support/test_support.hpp"
@@ -77,7 +77,7 @@ chord_m = 1
   const Panel& p = af.panels[0];
   const double r = 0.5;
   const PanelLoad spun = panel_load(af, p, Vec3(30, 0, 0), Vec3(0, 0, r), rho);
-  const PanelLoad slow = panel_load(af, p, Vec3(30 - r * p.r_cg_b.y(), 0, 0) , Vec3::Zero(), rho);
+  const PanelLoad slow = panel_load(af, p, Vec3(30 - r * p.r_cg_b.y(), 0, 0), Vec3::Zero(), rho);
   EXPECT_TRUE(near(spun.q, slow.q, 1e-14));
   EXPECT_TRUE(near_all(spun.F_b, slow.F_b, 1e-12, 1e-12));
 }
@@ -152,7 +152,8 @@ span_m = 10
 area_m2 = 15
 strips = 400
 dihedral_deg = {}
-)", gamma / units::deg));
+)",
+                                              gamma / units::deg));
   const Vec3 v(V * std::cos(beta), V * std::sin(beta), 0.0);
   const Wrench w = aero_wrench(af, v, Vec3::Zero(), rho);
   const double a = 0.093 / units::deg;  // the bundled table's lift slope
@@ -169,8 +170,8 @@ TEST(SymmetryProperty, NoLateralLoadsWithoutSideslip) {
     for (double a_deg : {-170.0, -30.0, -5.0, -1.9, 0.0, 8.0, 16.0, 60.0, 135.0})
       for (double q : {-0.5, 0.0, 0.2}) {
         const double a = a_deg * units::deg;
-        const Wrench w = aero_wrench(af, Vec3(40 * std::cos(a), 0, 40 * std::sin(a)),
-                                     Vec3(0, q, 0), rho);
+        const Wrench w =
+            aero_wrench(af, Vec3(40 * std::cos(a), 0, 40 * std::sin(a)), Vec3(0, q, 0), rho);
         const double scale = w.F_b.norm() + 1.0;
         EXPECT_TRUE(near(w.F_b.y(), 0.0, 0.0, 1e-12 * scale)) << a_deg << " " << q;
         EXPECT_TRUE(near(w.M_b.x(), 0.0, 0.0, 1e-11 * scale)) << a_deg << " " << q;
@@ -260,14 +261,13 @@ Airframe wing_of(int strips, Tables tables, SimdVariant simd) {
     f << "alpha_deg,cl,cd,cm\n";
     for (int a = -180; a <= 180; a += 10) {
       const double r = a * units::deg;
-      f << a << "," << 1.1 * std::sin(2 * r) + 0.2 << "," << 0.05 + std::sin(r) * std::sin(r)
-        << "," << -0.1 * std::sin(r) << "\n";
+      f << a << "," << 1.1 * std::sin(2 * r) + 0.2 << "," << 0.05 + std::sin(r) * std::sin(r) << ","
+        << -0.1 * std::sin(r) << "\n";
     }
   }
   const std::string wing_airfoil = tables == Tables::shared_with_cm ? "with-cm" : "cambered";
   const std::string tail_airfoil = tables == Tables::shared ? "cambered" : "with-cm";
-  return compile(parse_model(
-      fmt::format(R"(
+  return compile(parse_model(fmt::format(R"(
 [[airfoil]]
 name = "cambered"
 file = "{}/airfoils/cambered-note.csv"
@@ -304,9 +304,9 @@ position_m = [-4, 0, -0.5]
 area_m2 = 2
 chord_m = 0.8
 )",
-                                          bundled_models_dir().string(), table_file,
-                                          wing_airfoil, strips, tail_airfoil),
-                              "wing.toml", dir),
+                                         bundled_models_dir().string(), table_file, wing_airfoil,
+                                         strips, tail_airfoil),
+                             "wing.toml", dir),
                  simd);
 }
 

@@ -79,9 +79,9 @@ TEST(AirfoilTable, HasNoCoefficientsForANonFiniteAngle) {
   // A non-finite flow must not index the table (a NaN row index is undefined behaviour).
   for (bool uniform : {true, false}) {
     const AirfoilTable t = sample_table(72, uniform);
-    for (double x : {std::numeric_limits<double>::quiet_NaN(),
-                     std::numeric_limits<double>::infinity(),
-                     -std::numeric_limits<double>::infinity()}) {
+    for (double x :
+         {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
+          -std::numeric_limits<double>::infinity()}) {
       const AirfoilCoefficients c = t.at(x);
       EXPECT_TRUE(std::isnan(c.cl) && std::isnan(c.cd) && std::isnan(c.cm)) << x;
     }
@@ -103,8 +103,9 @@ TEST(AirfoilTable, InterpolatesExtremeValuesWithoutOverflow) {
 
 TEST(AirfoilTable, RejectsBadColumns) {
   const std::vector<double> a{-pi, 0.0, pi}, ok{0.0, 0.0, 0.0};
-  EXPECT_THROW(AirfoilTable("t", {-pi, pi / 2, pi / 2, pi}, {0, 0, 0, 0}, {0, 0, 0, 0}), InputError);
-  EXPECT_THROW(AirfoilTable("t", {-pi, 0.0, 3.0}, ok, ok), InputError);           // stops short
+  EXPECT_THROW(AirfoilTable("t", {-pi, pi / 2, pi / 2, pi}, {0, 0, 0, 0}, {0, 0, 0, 0}),
+               InputError);
+  EXPECT_THROW(AirfoilTable("t", {-pi, 0.0, 3.0}, ok, ok), InputError);          // stops short
   EXPECT_THROW(AirfoilTable("t", a, ok, {0.0, -0.1, 0.0}), InputError);          // cd < 0
   EXPECT_THROW(AirfoilTable("t", a, {0.0, std::nan(""), 0.0}, ok), InputError);  // NaN
   EXPECT_THROW(AirfoilTable("t", a, {0.0, 0.0}, ok), InputError);                // lengths
@@ -128,7 +129,10 @@ TEST(BundledAirfoil, HasTheNotesZeroLiftAngleAndAPlausibleSection) {
   double cl_max = -1.0, alpha_max = 0.0, cd_min = 1.0;
   for (double a = -30.0; a <= 30.0; a += 0.05) {
     const AirfoilCoefficients c = t.at(a * units::deg);
-    if (c.cl > cl_max) { cl_max = c.cl; alpha_max = a; }
+    if (c.cl > cl_max) {
+      cl_max = c.cl;
+      alpha_max = a;
+    }
     cd_min = std::min(cd_min, c.cd);
   }
   EXPECT_TRUE(near(alpha_max, 15.0, 0.0, 0.3));

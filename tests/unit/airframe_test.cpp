@@ -1,10 +1,9 @@
 #include "airplane/airframe.hpp"
 
+#include <fmt/ranges.h>
 #include <gmock/gmock.h>
 
 #include <numbers>
-
-#include <fmt/ranges.h>
 
 #include "airplane/rule.hpp"
 #include "support/test_support.hpp"
@@ -104,7 +103,8 @@ TEST(Compile, StripCentresOfPressureAreTheirAreaCentroids) {
   }
   // Elliptic with one strip: the half-wing centroid is at eta = 4 / (3 pi).
   const Airframe ell = inline_airframe(wing_model("elliptic", 0.0, 1));
-  EXPECT_TRUE(near(ell.panels[0].r_cg_b.y() + ell.cg_datum.y(), 5.0 * 4.0 / (3.0 * std::numbers::pi), 1e-13));
+  EXPECT_TRUE(near(ell.panels[0].r_cg_b.y() + ell.cg_datum.y(),
+                   5.0 * 4.0 / (3.0 * std::numbers::pi), 1e-13));
   // Triangular with one strip: at eta = 1/3.
   const Airframe tri = inline_airframe(wing_model("triangular", 0.0, 1));
   EXPECT_TRUE(near(tri.panels[0].r_cg_b.y() + tri.cg_datum.y(), 5.0 / 3.0, 1e-13));
@@ -125,7 +125,8 @@ TEST(Compile, DihedralTurnsEachHalfAndItsMassesTipUp) {
     EXPECT_TRUE(near(r_bent.z(), -s * std::sin(g), 1e-13, 1e-15));
     // The normal leans inboard by the dihedral: right side (-sin, -cos), left (+sin, -cos).
     const double side = r_flat.y() > 0 ? 1.0 : -1.0;
-    EXPECT_TRUE(near_all(bent.panels[i].e_normal_b, Vec3(0.0, -side * std::sin(g), -std::cos(g)), 0.0, 1e-15));
+    EXPECT_TRUE(near_all(bent.panels[i].e_normal_b, Vec3(0.0, -side * std::sin(g), -std::cos(g)),
+                         0.0, 1e-15));
   }
   // The strip masses moved with the panels: the CG rose.
   EXPECT_LT(bent.cg_datum.z(), flat.cg_datum.z());
@@ -147,7 +148,8 @@ TEST(Compile, PanelAxesAreOrthonormalAndRightHanded) {
   // Incidence turns the leading edge up: chord (cos i, 0, -sin i).
   Vec3 c, n;
   panel_axes(3.5 * units::deg, 0.0, c, n);
-  EXPECT_TRUE(near_all(c, Vec3(std::cos(3.5 * units::deg), 0.0, -std::sin(3.5 * units::deg)), 0.0, 1e-15));
+  EXPECT_TRUE(
+      near_all(c, Vec3(std::cos(3.5 * units::deg), 0.0, -std::sin(3.5 * units::deg)), 0.0, 1e-15));
   // A 90 deg "dihedral" stands a right half upright: its normal faces left.
   panel_axes(0.0, 90.0 * units::deg, c, n);
   EXPECT_TRUE(near_all(n, Vec3(0.0, -1.0, 0.0), 0.0, 1e-15));
@@ -178,9 +180,8 @@ opposed_pair = true
 }
 
 TEST(Compile, ErrorsNameTheItem) {
-  EXPECT_THAT(input_error_of([] {
-                inline_airframe(wing_model("rectangular", 0.0) + "airfoil = \"nope\"\n");
-              }),
+  EXPECT_THAT(input_error_of(
+                  [] { inline_airframe(wing_model("rectangular", 0.0) + "airfoil = \"nope\"\n"); }),
               ContainsRegex("inline.toml:[0-9]+:11: surface 'wing': airfoil: expected the name of "
                             "an \\[\\[airfoil\\]\\] \\(defined: cambered\\), found 'nope'"));
   EXPECT_THAT(input_error_of([] {
@@ -190,8 +191,9 @@ TEST(Compile, ErrorsNameTheItem) {
               ContainsRegex("inline.toml:[0-9]+:8: mass 'a': name: expected a name not used "
                             "before, found 'a' again \\(first at inline.toml:[0-9]+:8\\)"));
   EXPECT_THAT(input_error_of([] {
-                inline_airframe("[[mass]]\nname = \"a\"\nmass_kg = 1\nposition_m = [0, 0, 0]\n"
-                                "[[mass]]\nname = \"b\"\nmass_kg = 1\nposition_m = [1, 1, 1]\n");
+                inline_airframe(
+                    "[[mass]]\nname = \"a\"\nmass_kg = 1\nposition_m = [0, 0, 0]\n"
+                    "[[mass]]\nname = \"b\"\nmass_kg = 1\nposition_m = [1, 1, 1]\n");
               }),
               HasSubstr("the inertia tensor is singular"));
   EXPECT_THAT(input_error_of([] { inline_airframe("[model]\nname = \"empty\"\n"); }),
@@ -201,14 +203,16 @@ TEST(Compile, ErrorsNameTheItem) {
 TEST(Compile, RefusesMassPropertiesThatOverflow) {
   // Each value is finite; the square of the distance is not.
   EXPECT_THAT(input_error_of([] {
-                inline_airframe("[[mass]]\nname = \"a\"\nmass_kg = 1\nposition_m = [1e200, 0, 0]\n"
-                                "[[mass]]\nname = \"b\"\nmass_kg = 1\nposition_m = [0, 1, 0]\n"
-                                "[[mass]]\nname = \"c\"\nmass_kg = 1\nposition_m = [0, 0, 1]\n");
+                inline_airframe(
+                    "[[mass]]\nname = \"a\"\nmass_kg = 1\nposition_m = [1e200, 0, 0]\n"
+                    "[[mass]]\nname = \"b\"\nmass_kg = 1\nposition_m = [0, 1, 0]\n"
+                    "[[mass]]\nname = \"c\"\nmass_kg = 1\nposition_m = [0, 0, 1]\n");
               }),
               HasSubstr("inline.toml: the mass properties overflow"));
   // A root and a span near the largest double put the c.p. at infinity.
   EXPECT_THAT(input_error_of([] {
-                inline_airframe(wing_model("rectangular", 0.0) + "[[surface]]\nname = \"big\"\n"
+                inline_airframe(wing_model("rectangular", 0.0) +
+                                "[[surface]]\nname = \"big\"\n"
                                 "root_m = [0, 1.7e308, 0]\nspan_m = 1.7e308\narea_m2 = 1\n"
                                 "mirror = false\n");
               }),

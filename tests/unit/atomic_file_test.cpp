@@ -20,8 +20,8 @@ namespace {
 struct Folder {
   fs::path path;
   explicit Folder(const char* name)
-      : path(fs::temp_directory_path() /
-             (std::string("airplane-atomic-file-test-") + name + "-" + std::to_string(::getpid()))) {
+      : path(fs::temp_directory_path() / (std::string("airplane-atomic-file-test-") + name + "-" +
+                                          std::to_string(::getpid()))) {
     fs::remove_all(path);
     fs::create_directories(path);
   }

@@ -1,8 +1,8 @@
 #include "airplane/io/csv.hpp"
-#include "airplane/report/sweep_csv.hpp"
 
 #include <sstream>
 
+#include "airplane/report/sweep_csv.hpp"
 #include "support/test_support.hpp"
 
 namespace airplane::test {
@@ -69,7 +69,8 @@ TEST(SweepCsv, HasOneLinePerCaseWithTheHeadersFields) {
     return n;
   };
   for (bool neutral : {false, true}) {
-    const std::string header = sweep_csv_header(neutral ? "panel.x.area_ft2" : "dihedral_deg", neutral);
+    const std::string header =
+        sweep_csv_header(neutral ? "panel.x.area_ft2" : "dihedral_deg", neutral);
     ASSERT_EQ(header.back(), '\n');
     CaseResult failed;
     failed.value = 3.5;

@@ -13,7 +13,8 @@ velocity_body_ft_s = [140, 2, -4]
 rates_body_deg_s = [1, 0, -2]
 euler_deg = [10, -3, 90]
 altitude_ft = 5000
-)", "i.toml");
+)",
+                                "i.toml");
   EXPECT_TRUE(near_all(x.v_b, Vec3(140, 2, -4) * units::ft, 1e-15));
   EXPECT_TRUE(near_all(x.omega_b, Vec3(1, 0, -2) * units::deg, 1e-15));
   EXPECT_TRUE(near(altitude(x), 5000 * units::ft, 1e-15));
@@ -29,7 +30,8 @@ rates_body_rad_s = [0, 0.1, 0]
 euler_rad = [0, 0.05, 0]
 altitude_m = 1000
 position_ne_m = [10, -20]
-)", "i.toml");
+)",
+                                "i.toml");
   EXPECT_TRUE(near_all(x.p_n, Vec3(10, -20, -1000), 1e-15));
   EXPECT_TRUE(near(x.omega_b.y(), 0.1, 1e-15));
 }

@@ -103,7 +103,8 @@ TEST(Integrators, AdaptiveOutputsDoNotCutTheSteps) {
   fine.duration = 2.0;
   fine.every = 10;  // every 1 ms
   std::vector<Vec3> ref;
-  fly(spinning_body(), spinning_start(), fine, [&](double, const State& x) { ref.push_back(x.omega_b); });
+  fly(spinning_body(), spinning_start(), fine,
+      [&](double, const State& x) { ref.push_back(x.omega_b); });
   FlightOptions o;
   o.method = Method::dopri5;
   o.dt = 1e-3;
@@ -143,8 +144,8 @@ TEST(Fly, ObservesEveryNStepsAndTheEnd) {
   o.duration = 1.05;  // 11 steps, the last one shortened
   o.every = 4;
   std::vector<double> times;
-  const FlightResult r =
-      fly(spinning_body(), spinning_start(), o, [&](double t, const State&) { times.push_back(t); });
+  const FlightResult r = fly(spinning_body(), spinning_start(), o,
+                             [&](double t, const State&) { times.push_back(t); });
   EXPECT_TRUE(r.ok());
   EXPECT_EQ(r.steps, 11);
   ASSERT_EQ(times.size(), 4u);
@@ -266,7 +267,8 @@ TEST(Fly, RejectsBadOptions) {
               HasSubstr("duration"));
   o.duration = 1;
   o.every = 0;
-  EXPECT_THAT(input_error_of([&] { fly(spinning_body(), spinning_start(), o); }), HasSubstr("every"));
+  EXPECT_THAT(input_error_of([&] { fly(spinning_body(), spinning_start(), o); }),
+              HasSubstr("every"));
   o.every = 1;
   o.duration = 1e300;
   EXPECT_THAT(input_error_of([&] { fly(spinning_body(), spinning_start(), o); }),

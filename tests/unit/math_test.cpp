@@ -74,7 +74,9 @@ TEST(Math, FastAtan2AgreesWithTheLibrary) {
   EXPECT_LT(worst, 5e-16);
   // Axes, diagonals and the octant boundaries.
   for (double a = -std::numbers::pi; a <= std::numbers::pi; a += std::numbers::pi / 32)
-    EXPECT_TRUE(near(fast_atan2(std::sin(a), std::cos(a)), std::atan2(std::sin(a), std::cos(a)), 0.0, 5e-16)) << a;
+    EXPECT_TRUE(near(fast_atan2(std::sin(a), std::cos(a)), std::atan2(std::sin(a), std::cos(a)),
+                     0.0, 5e-16))
+        << a;
   EXPECT_EQ(fast_atan2(0.0, 0.0), 0.0);
   EXPECT_EQ(fast_atan2(0.0, 1.0), 0.0);
   EXPECT_TRUE(near(fast_atan2(1.0, 0.0), std::numbers::pi / 2, 0.0, 5e-16));

@@ -62,8 +62,9 @@ TEST(ModelFile, ErrorsSayWhereWhatWasExpectedAndWhatWasFound) {
   EXPECT_THAT(error_of("[[mass]]\nname = \"x\"\nmass_lb = 2\nposition_ft = [0,0]\n"),
               HasSubstr("position_ft: expected an array of three numbers [x, y, z], found an "
                         "array of 2"));
-  EXPECT_THAT(error_of("[[mass]]\nname = \"x\"\nmass_lb = 2\nposition_ft = [0,0,0]\nmas_lb = 1\n"),
-              HasSubstr("inline.toml:5:1: mass 'x': unknown key 'mas_lb' (did you mean 'mass_lb'?)"));
+  EXPECT_THAT(
+      error_of("[[mass]]\nname = \"x\"\nmass_lb = 2\nposition_ft = [0,0,0]\nmas_lb = 1\n"),
+      HasSubstr("inline.toml:5:1: mass 'x': unknown key 'mas_lb' (did you mean 'mass_lb'?)"));
   EXPECT_THAT(error_of(base + "[[surface]]\nname = \"w\"\nroot_ft = [0,0,0]\nspan_ft = 10\n"
                               "area_ft2 = 20\ndihedral_deg = 95\n"),
               HasSubstr("surface 'w': dihedral_deg: expected a value within +-90 deg, found 95"));
@@ -81,8 +82,9 @@ TEST(ModelFile, ErrorsSayWhereWhatWasExpectedAndWhatWasFound) {
   EXPECT_THAT(error_of("   \n"), HasSubstr("inline.toml: the file is empty"));
   EXPECT_THAT(error_of(base + "[[wing]]\nname = \"w\"\n"),
               HasSubstr("model file: unknown key 'wing'"));
-  EXPECT_THAT(error_of(base + "[[mass]]\nname = \"bad name\"\nmass_lb = 1\nposition_ft = [0,0,0]\n"),
-              HasSubstr("name: expected letters, digits, '_' or '-'"));
+  EXPECT_THAT(
+      error_of(base + "[[mass]]\nname = \"bad name\"\nmass_lb = 1\nposition_ft = [0,0,0]\n"),
+      HasSubstr("name: expected letters, digits, '_' or '-'"));
 }
 
 // toml++ 3.3 has undefined behaviour when it asks whether some non-ASCII characters are

@@ -12,7 +12,9 @@ TEST(Rule, KappaOfTheNotesDistributions) {
   EXPECT_TRUE(near(kappa(elliptic_distribution), 3.0 * std::numbers::pi / 16.0, 0.0, 1e-12));
   EXPECT_TRUE(near(kappa(triangular_distribution), 0.5, 0.0, 1e-12));
   // Any distribution: f = eta^n gives (n + 2) / (n + 3).
-  for (int n : {1, 2, 5}) EXPECT_TRUE(near(kappa([n](double e) { return std::pow(e, n); }), (n + 2.0) / (n + 3.0), 0.0, 1e-12));
+  for (int n : {1, 2, 5})
+    EXPECT_TRUE(
+        near(kappa([n](double e) { return std::pow(e, n); }), (n + 2.0) / (n + 3.0), 0.0, 1e-12));
 }
 
 TEST(Rule, TheNotesIntegralsAreWhatAppendixBSays) {
@@ -21,7 +23,8 @@ TEST(Rule, TheNotesIntegralsAreWhatAppendixBSays) {
                    std::numbers::pi / 16, 0.0, 1e-13));
   EXPECT_TRUE(near(quadrature([](double e) { return elliptic_distribution(e) * e; }, 0, 1),
                    4.0 / (3.0 * std::numbers::pi), 0.0, 1e-13));
-  EXPECT_TRUE(near(quadrature([](double e) { return elliptic_distribution(e); }, 0, 1), 1.0, 0.0, 1e-13));
+  EXPECT_TRUE(
+      near(quadrature([](double e) { return elliptic_distribution(e); }, 0, 1), 1.0, 0.0, 1e-13));
 }
 
 TEST(Rule, ModelKappaIsTheDiscreteSum) {
@@ -41,7 +44,8 @@ TEST(Rule, Equation17AsPrintedAndWithTheNotesSpan) {
   // The model's own: its kappa, b = 33.3 ft, l_f = 13.07 ft, 4.5 deg above zero lift.
   EXPECT_TRUE(near(r.model.alpha_w - r.model.alpha_w0, 4.5 * units::deg, 0.0, 0.01 * units::deg));
   EXPECT_TRUE(near(r.model.fin_arm / units::ft, 13.07, 0.0, 0.005));
-  EXPECT_TRUE(near(r.model.gamma0, r.model.kappa * (33.3 / 13.07) * (r.model.alpha_w - r.model.alpha_w0), 1e-3));
+  EXPECT_TRUE(near(r.model.gamma0,
+                   r.model.kappa * (33.3 / 13.07) * (r.model.alpha_w - r.model.alpha_w0), 1e-3));
 }
 
 // Eq. (17) with the model's span follows the model: the bundled wing stretched to 40 ft gives

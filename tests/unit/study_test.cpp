@@ -68,7 +68,8 @@ TEST(Study, NeutralDihedralIsTheRootOfTheSpiralEigenvalue) {
 
 TEST(Study, SpiralFitNeedsOneSignedYawRate) {
   std::vector<HistorySample> h;
-  for (int i = 0; i <= 100; ++i) h.push_back({i * 1.0, Vec3(0, 0, 0.001 * std::exp(0.02 * i)), 0, 0});
+  for (int i = 0; i <= 100; ++i)
+    h.push_back({i * 1.0, Vec3(0, 0, 0.001 * std::exp(0.02 * i)), 0, 0});
   const SpiralFit f = fit_spiral(h, 10, 100);
   ASSERT_TRUE(f.valid);
   EXPECT_TRUE(near(f.rate, 0.02, 1e-12));
@@ -86,8 +87,10 @@ TEST(Study, RangesAreCheckedBeforeAnythingRuns) {
   EXPECT_THAT(input_error_of([] { parse_range("0:8:0", "--x"); }), HasSubstr("step other than 0"));
   EXPECT_THAT(input_error_of([] { parse_range("0:8:-1", "--x"); }), HasSubstr("points away"));
   EXPECT_THAT(input_error_of([] { parse_range("0:1e6:1", "--x"); }), HasSubstr("at most 10000"));
-  EXPECT_THAT(input_error_of([] { parse_range("0:a:1", "--x"); }), HasSubstr("expected FROM:TO:STEP"));
-  EXPECT_THAT(input_error_of([] { parse_range("0:8", "--x"); }), HasSubstr("expected FROM:TO:STEP"));
+  EXPECT_THAT(input_error_of([] { parse_range("0:a:1", "--x"); }),
+              HasSubstr("expected FROM:TO:STEP"));
+  EXPECT_THAT(input_error_of([] { parse_range("0:8", "--x"); }),
+              HasSubstr("expected FROM:TO:STEP"));
   EXPECT_THAT(input_error_of([] { parse_range("0:nan:1", "--x"); }), HasSubstr("finite"));
 }
 
@@ -156,8 +159,8 @@ TEST(Shard, ParsesKOfN) {
   EXPECT_EQ(s.index, 3u);
   EXPECT_EQ(s.count, 8u);
   EXPECT_EQ(parse_shard("1/1").count, 1u);
-  for (const char* bad : {"", "3", "0/3", "4/3", "/3", "3/", "a/3", "-1/3", "1/0", "1/3/5",
-                          " 1/3", "1/100001", "99999999999999999999/1"})
+  for (const char* bad : {"", "3", "0/3", "4/3", "/3", "3/", "a/3", "-1/3", "1/0", "1/3/5", " 1/3",
+                          "1/100001", "99999999999999999999/1"})
     EXPECT_THAT(input_error_of([&] { parse_shard(bad); }), HasSubstr("--shard: expected K/N"))
         << bad;
 }

@@ -1,6 +1,3 @@
-#include "airplane/report/plot.hpp"
-#include "airplane/report/three_view.hpp"
-
 #include <gmock/gmock.h>
 
 #include <cctype>
@@ -12,6 +9,8 @@
 #include <sstream>
 #include <tuple>
 
+#include "airplane/report/plot.hpp"
+#include "airplane/report/three_view.hpp"
 #include "support/test_support.hpp"
 
 namespace airplane::test {

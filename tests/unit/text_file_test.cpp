@@ -1,11 +1,10 @@
 #include "airplane/io/text_file.hpp"
 
 #include <gmock/gmock.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
-
-#include <unistd.h>
 
 #include "support/test_support.hpp"
 

@@ -35,8 +35,8 @@ TEST(Trim, BalancesForcesAndMoments) {
     const Wrench w = total_wrench(af, t.state);
     EXPECT_LT(w.F_b.norm(), 1e-9 * af.mass * units::g0);
     EXPECT_TRUE(near(t.theta, t.alpha + t.gamma, 1e-15));
-    EXPECT_LT(t.gamma, 0.0);           // power off: it descends
-    EXPECT_LT(t.cm_alpha, 0.0);        // statically stable
+    EXPECT_LT(t.gamma, 0.0);     // power off: it descends
+    EXPECT_LT(t.cm_alpha, 0.0);  // statically stable
     EXPECT_GT(t.static_margin, 0.0);
   }
 }
@@ -83,8 +83,8 @@ TEST(Trim, CalibratedAirspeedHardlyDependsOnAltitude) {
   const Airframe af = bundled_airframe();
   const TrimResult low = trim(af, 0.0), high = trim(af, 3000.0);
   EXPECT_TRUE(near(low.alpha, high.alpha, 1e-12));
-  EXPECT_TRUE(near(low.eas, high.eas, 1e-9));       // same dynamic pressure
-  EXPECT_TRUE(near(low.cas, high.cas, 2e-3));       // compressibility only
+  EXPECT_TRUE(near(low.eas, high.eas, 1e-9));  // same dynamic pressure
+  EXPECT_TRUE(near(low.cas, high.cas, 2e-3));  // compressibility only
   EXPECT_GT(high.tas, low.tas * 1.1);
 }
 
@@ -141,10 +141,11 @@ TEST(Trim, SideslipTurnsTheVelocityAtTheSameSpeed) {
 
 TEST(Trim, SaysWhyWhenNoGlideExists) {
   // No panels.
-  EXPECT_THAT(trim_failure(inline_airframe("[[mass]]\nname=\"a\"\nmass_kg=1\nposition_m=[1,0,0]\n"
-                                           "[[mass]]\nname=\"b\"\nmass_kg=1\nposition_m=[0,1,0]\n"
-                                           "[[mass]]\nname=\"c\"\nmass_kg=1\nposition_m=[0,0,1]\n")),
-              HasSubstr("no aerodynamic panels"));
+  EXPECT_THAT(
+      trim_failure(inline_airframe("[[mass]]\nname=\"a\"\nmass_kg=1\nposition_m=[1,0,0]\n"
+                                   "[[mass]]\nname=\"b\"\nmass_kg=1\nposition_m=[0,1,0]\n"
+                                   "[[mass]]\nname=\"c\"\nmass_kg=1\nposition_m=[0,0,1]\n")),
+      HasSubstr("no aerodynamic panels"));
   // The wing far forward of the CG: the CG is then far aft of the neutral point.
   EXPECT_THAT(trim_failure(with_wing_at(8.0)), HasSubstr("the CG lies aft of the neutral point"));
 }

@@ -14,9 +14,9 @@ namespace airplane {
 
 /// The columns of a flight history, each name ending in its unit.
 inline constexpr std::array<const char*, 17> flight_columns = {
-    "t_s",       "p_rad_s",   "q_rad_s",     "r_rad_s", "phi_deg", "theta_deg",
-    "psi_deg",   "alpha_deg", "beta_deg",    "tas_kt",  "cas_kt",  "altitude_ft",
-    "x_ft",      "y_ft",      "u_ft_s",      "v_ft_s",  "w_ft_s"};
+    "t_s",     "p_rad_s",   "q_rad_s",  "r_rad_s", "phi_deg", "theta_deg",
+    "psi_deg", "alpha_deg", "beta_deg", "tas_kt",  "cas_kt",  "altitude_ft",
+    "x_ft",    "y_ft",      "u_ft_s",   "v_ft_s",  "w_ft_s"};
 
 /// The values of one row, in the columns' units: body rates p, q, r (= omega_x, omega_y,
 /// omega_z); 3-2-1 Euler angles; angle of attack and sideslip; true and calibrated airspeed

@@ -67,7 +67,6 @@ struct PlotSpec {
 /// width, so that differing figures can be inlined in one HTML page.
 std::string plot_svg(const PlotSpec& spec);
 
-
 /// "Nice" tick positions (1, 2, 2.5 or 5 times a power of ten apart) from a tick at or below
 /// lo to one at or above hi, about `target` of them (at least 2). The ticks are the doubles
 /// nearest their decimal values (for steps from 1e-21 to 1e22). Bounds in either order; a

@@ -34,8 +34,8 @@ struct InducedFlowStep {
 /// Both models of one spec (the spec's own aerodynamics choice is set aside).
 struct InducedFlow {
   std::vector<PlanformResult> strip_planforms, lattice_planforms;  ///< the first: reference
-  TrimResult strip_trim, lattice_trim;        ///< the glide at the spec's own dihedral
-  StabilityDerivatives strip, lattice;        ///< at those glides
+  TrimResult strip_trim, lattice_trim;  ///< the glide at the spec's own dihedral
+  StabilityDerivatives strip, lattice;  ///< at those glides
   std::vector<Mode> strip_modes, lattice_modes;
   /// The steady-turn criterion (rule.hpp) in coefficient form, each model's derivatives at
   /// its own glide, from strip theory's (first) to the lattice's (last), replacing in turn

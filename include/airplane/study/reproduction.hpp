@@ -53,7 +53,7 @@ struct NoteReproduction {
   ConvergenceStudy convergence;           ///< Table A1, from the trim of Γ = 0 plus sideslip
   /// Beyond the note: the model and the planforms with strip theory and the vortex lattice.
   InducedFlow induced;
-  double seconds = 0.0;                   ///< wall time of the whole computation
+  double seconds = 0.0;  ///< wall time of the whole computation
 
   /// The cases at Γ = 0 and 8 deg (Fig. 2 and 3).
   const CaseResult& flat() const { return sweep.front(); }
