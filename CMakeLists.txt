@@ -60,6 +60,7 @@ add_library(airplane_lib
   src/airfoil_polar.cpp
   src/airframe.cpp
   src/controls.cpp
+  src/propulsion.cpp
   src/atmosphere.cpp
   src/bundled_models.cpp
   src/dynamics.cpp

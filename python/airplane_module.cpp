@@ -281,6 +281,8 @@ class Model {
   const std::string& file() const { return spec_.where.file; }
   const std::string& description() const { return description_; }
   std::string aerodynamics() const { return to_string(spec_.aerodynamics); }
+  std::vector<std::string> controls() const { return compile(spec_).controls; }
+  bool has_propulsion() const { return !spec_.thrusts.empty(); }
 
   std::string repr() const { return fmt::format("<airplane.Model '{}' from '{}'>", name_, file()); }
 
@@ -293,6 +295,12 @@ class Model {
     const py::list surfaces = d["surfaces"];
     for (std::size_t i = 0; i < af.surfaces.size(); ++i)
       surfaces[i]["cp_from_cg_ft"] = to_numpy(Vec3(af.surfaces[i].cp_cg_b / u::ft));
+    const py::list thrust = d["thrust"];
+    for (std::size_t i = 0; i < af.thrusts.size(); ++i) {
+      thrust[i]["position_ft"] = to_numpy(Vec3((af.thrusts[i].r_cg_b + af.cg_datum) / u::ft));
+      thrust[i]["from_cg_ft"] = to_numpy(Vec3(af.thrusts[i].r_cg_b / u::ft));
+      thrust[i]["direction"] = to_numpy(af.thrusts[i].e_b);
+    }
     return d;
   }
 
@@ -509,6 +517,12 @@ void define_module(py::module_& m) {
       .def_property_readonly("aerodynamics", &Model::aerodynamics,
                              "The aerodynamics model every call flies: 'strip' or "
                              "'vortex-lattice' (load(aero=...), else the file's).")
+      .def_property_readonly("controls", &Model::controls,
+                             "The names of the model's control surfaces (elevator, aileron, "
+                             "...), in the order of their declaration.")
+      .def_property_readonly("has_propulsion", &Model::has_propulsion,
+                             "Whether the model has thrust items ([[thrust]]): then its "
+                             "throttle (0 ... 1, power off by default) acts.")
       .def("__repr__", &Model::repr)
       .def("info", &Model::info, py::arg("dihedral_deg") = py::none(),
            "Mass properties and geometry, like `airplane info --json`.\n\n"
@@ -522,7 +536,9 @@ void define_module(py::module_& m) {
            "    model, file, weight_lb, mass_kg, cg_ft (NumPy array of 3, datum axes),\n"
            "    inertia_slug_ft2 (3x3 NumPy array about the CG, body axes), wing_area_ft2,\n"
            "    span_ft, dihedral_deg, htail_area_ft2, htail_arm_ft, fin_area_ft2, fin_arm_ft,\n"
-           "    panel_count, mass_count, surfaces (list of dicts).")
+           "    panel_count, mass_count, surfaces (list of dicts), controls (list of dicts:\n"
+           "    name, panels), thrust (list of dicts: name, position_ft and from_cg_ft and\n"
+           "    direction as NumPy arrays, static_thrust_lbf, zero_thrust_speed_kt).")
       .def("trim", &Model::trim, py::arg("altitude_ft") = default_altitude_ft,
            py::arg("dihedral_deg") = py::none(),
            "The steady, straight, wings-level power-off glide.\n\n"

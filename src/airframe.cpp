@@ -100,6 +100,7 @@ void check_names(const AirframeSpec& spec) {
   std::vector<NameAt> names = names_of(spec.surfaces);
   for (NameAt& p : names_of(spec.panels)) names.push_back(std::move(p));
   check_unique(names, "surface or panel");
+  check_unique(names_of(spec.thrusts), "thrust");
 }
 
 // The spec's airfoils by name, resolved to indices into Airframe::airfoils.
@@ -535,6 +536,27 @@ void check_finite_geometry(const Airframe& af, const Geometry& g, const SourceLo
                                         af.reference_area, af.reference_span));
 }
 
+// The thrust items relative to the CG, checked again (an edit may have changed a number): a
+// direction, a finite position and positive T0 and V0.
+void add_thrusts(const AirframeSpec& spec, Airframe& af) {
+  for (const ThrustSpec& t : spec.thrusts) {
+    const double n = t.direction.stableNorm();
+    const bool ok = n > 0.0 && t.direction.allFinite() && t.position.allFinite() &&
+                    t.static_thrust > 0.0 && std::isfinite(t.static_thrust) &&
+                    t.zero_thrust_speed > 0.0 && std::isfinite(t.zero_thrust_speed);
+    if (!ok)
+      throw InputError(
+          t.where,
+          fmt::format("thrust '{}': expected a finite position, a direction and "
+                      "static thrust and zero-thrust speed > 0, found position [{}, "
+                      "{}, {}] m, direction [{}, {}, {}], {} N, {} m/s",
+                      t.name, t.position.x(), t.position.y(), t.position.z(), t.direction.x(),
+                      t.direction.y(), t.direction.z(), t.static_thrust, t.zero_thrust_speed));
+    af.thrusts.push_back({t.name, t.position - af.cg_datum, t.direction.stableNormalized(),
+                          t.static_thrust, t.zero_thrust_speed});
+  }
+}
+
 }  // namespace
 
 namespace {
@@ -702,6 +724,7 @@ Airframe compile(const AirframeSpec& spec, SimdVariant simd) {
   move_origin_to_cg(af, std::move(g.masses), mp);
   set_reference_dimensions(af, g);
   check_finite_geometry(af, g, spec.where);
+  add_thrusts(spec, af);
   prepare_aerodynamics(af, simd);
   // The vortex lattice replaces the strip theory's stage when the spec asks for it.
   af.aerodynamics = spec.aerodynamics;

@@ -1,6 +1,7 @@
 #include "airplane/dynamics.hpp"
 
 #include "airplane/atmosphere.hpp"
+#include "airplane/propulsion.hpp"
 #include "simd_targets.hpp"
 
 namespace airplane {
@@ -21,11 +22,11 @@ namespace {
   return R;
 }
 
-// The air density the panels see: none without panels, env.density when set, else the
-// standard atmosphere's at the CG's altitude.
+// The air density the panels and thrust items see: none without either, env.density when set,
+// else the standard atmosphere's at the CG's altitude.
 [[gnu::always_inline]] inline double air_density(const Airframe& af, const State& x,
                                                  const Environment& env) {
-  if (af.panels.empty()) return 0.0;
+  if (af.panels.empty() && af.thrusts.empty()) return 0.0;
   return env.density ? *env.density : standard_density(altitude(x));
 }
 
@@ -40,7 +41,15 @@ namespace {
 [[gnu::always_inline]] inline StateDerivative derivative_body(const Airframe& af, const State& x,
                                                               const Environment& env) {
   const Mat3 R_nb = rotation_of(x.q_nb);
-  const Wrench aero = af.aero(af, x.v_b, x.omega_b, air_density(af, x, env), env.controls);
+  const double rho = air_density(af, x, env);
+  Wrench aero = af.aero(af, x.v_b, x.omega_b, rho, env.controls);
+  // The thrust items' wrench, only with the throttle open: power off adds nothing, not even
+  // zeros, so that a glide is computed exactly as without propulsion.
+  if (env.controls.throttle != 0.0) {
+    const Wrench thrust = thrust_wrench(af, x.v_b, x.omega_b, rho, env.controls.throttle);
+    aero.F_b += thrust.F_b;
+    aero.M_b += thrust.M_b;
+  }
   StateDerivative d{Vec3(), Quat(), Vec3(), Vec3()};  // every member is set below
   // Kinematics: position in earth axes.
   d.p_dot_n = R_nb * x.v_b;
@@ -91,7 +100,14 @@ StateDerivative derivative(const Airframe& af, const State& x, const Environment
 }
 
 Wrench total_wrench(const Airframe& af, const State& x, const Environment& env) {
-  const Wrench aero = aero_wrench(af, x.v_b, x.omega_b, air_density(af, x, env), env.controls);
+  const double rho = air_density(af, x, env);
+  Wrench aero = aero_wrench(af, x.v_b, x.omega_b, rho, env.controls);
+  // The thrust items' wrench with the throttle open (as in derivative()).
+  if (env.controls.throttle != 0.0) {
+    const Wrench thrust = thrust_wrench(af, x.v_b, x.omega_b, rho, env.controls.throttle);
+    aero.F_b += thrust.F_b;
+    aero.M_b += thrust.M_b;
+  }
   return {aero.F_b + af.mass * gravity_in_body_axes(rotation_of(x.q_nb), env.g), aero.M_b};
 }
 

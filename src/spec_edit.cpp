@@ -27,6 +27,8 @@ const char* to_string(SpecSection s) {
       return "control";
     case SpecSection::surface_mass:
       return "surface mass";
+    case SpecSection::thrust:
+      return "thrust";
   }
   return "?";
 }
@@ -75,6 +77,10 @@ const char* to_string(SpecField f) {
       return "station";
     case SpecField::chord_fraction:
       return "chord_fraction";
+    case SpecField::static_thrust:
+      return "static_thrust";
+    case SpecField::zero_thrust_speed:
+      return "zero_thrust_speed";
   }
   return "?";
 }
@@ -281,6 +287,22 @@ void apply_panel(PanelSpec& p, const SpecEdit& e) {
   }
 }
 
+void apply_thrust(ThrustSpec& t, const SpecEdit& e) {
+  switch (e.field) {
+    case SpecField::position:
+      element(t.position, e) = e.value;
+      return;
+    case SpecField::static_thrust:
+      scalar(t.static_thrust, e) = e.value;
+      return;
+    case SpecField::zero_thrust_speed:
+      scalar(t.zero_thrust_speed, e) = e.value;
+      return;
+    default:
+      not_a_number(e, "not a field of a thrust item");
+  }
+}
+
 }  // namespace
 
 void apply(AirframeSpec& spec, const SpecEdit& e) {
@@ -299,6 +321,9 @@ void apply(AirframeSpec& spec, const SpecEdit& e) {
       return;
     case SpecSection::section:
       apply_section(item_of(spec.surfaces, e), e);
+      return;
+    case SpecSection::thrust:
+      apply_thrust(item_of(spec.thrusts, e), e);
       return;
     case SpecSection::control:
     case SpecSection::surface_mass:

@@ -8,6 +8,7 @@ add_executable(airplane_tests
   unit/airfoil_test.cpp
   unit/airframe_test.cpp
   unit/controls_test.cpp
+  unit/propulsion_test.cpp
   unit/atomic_file_test.cpp
   unit/avl_file_test.cpp
   unit/avl_model_test.cpp

@@ -117,6 +117,16 @@ int run(const ModelOptions& o) {
                range(gain_lo, gain_hi), mirror,
                range(std::min(tau_a, tau_b), std::max(tau_a, tau_b)));
   }
+  // Thrust items: where each pushes, along what, and its thrust law (propulsion.hpp).
+  for (std::size_t k = 0; k < af.thrusts.size(); ++k) {
+    const Thrust& t = af.thrusts[k];
+    const Vec3 p = (t.r_cg_b + af.cg_datum) / u::ft;
+    fmt::print(
+        "  {:<17} {} at x {:.3f}, y {:.3f}, z {:.3f} ft along [{:.4f}, {:.4f}, {:.4f}]: T0 {:.1f} "
+        "lbf, zero at {:.1f} kt (throttle x T0 (1 - V/V0) rho/rho0)\n",
+        k == 0 ? "thrust" : "", t.name, p.x(), p.y(), p.z(), t.e_b.x(), t.e_b.y(), t.e_b.z(),
+        t.static_thrust / u::lbf, t.zero_thrust_speed / u::kt);
+  }
   return 0;
 }
 

@@ -55,6 +55,16 @@ struct SurfaceInfo {
   bool sectioned = false;
 };
 
+/// One compiled thrust item (ThrustSpec), relative to the CG in body axes; propulsion.hpp
+/// computes its force.
+struct Thrust {
+  std::string name;
+  Vec3 r_cg_b;               ///< m, the point the thrust acts at, relative to the CG
+  Vec3 e_b;                  ///< unit, the thrust line's direction
+  double static_thrust;      ///< N, T0 (full throttle, at rest, sea-level density)
+  double zero_thrust_speed;  ///< m/s, V0 (> 0)
+};
+
 /// The outline of a panel made from sections: its strip's trapezoid, m, body axes relative to
 /// the CG, in the order leading edge at the strip's inner edge, leading edge at its outer edge,
 /// trailing edge at the outer edge, trailing edge at the inner edge. For drawings only.
@@ -117,7 +127,13 @@ struct Airframe {
   /// The outlines of the panels made from sections; a panel without one (a generator's, an
   /// explicit one) is drawn as a rectangle of its chord and width about its c.p.
   std::vector<PanelOutline> panel_outlines;
+  /// The thrust items, in the order of the spec (none: power off, a glider).
+  std::vector<Thrust> thrusts;
 };
+
+/// Whether the airframe has propulsion (at least one thrust item): then Controls::throttle
+/// acts and a level flight can be trimmed.
+inline bool has_propulsion(const Airframe& airframe) { return !airframe.thrusts.empty(); }
 
 /// Compiles a spec: expands the surfaces into panels, checks every reference, aggregates the
 /// mass properties and moves the origin to the CG. Throws InputError (with the position of

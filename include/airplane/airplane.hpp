@@ -25,6 +25,7 @@
 #include "airplane/mass.hpp"
 #include "airplane/math.hpp"
 #include "airplane/modes.hpp"
+#include "airplane/propulsion.hpp"
 #include "airplane/rule.hpp"
 #include "airplane/simd.hpp"
 #include "airplane/spec.hpp"

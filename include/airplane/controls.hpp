@@ -18,10 +18,13 @@ namespace airplane {
 inline constexpr int max_controls = 32;
 
 /// The deflection of every named control of an airframe, rad, indexed like Airframe::controls
-/// (entries beyond the airframe's controls are unused). All zero by default: no deflection,
-/// the aerodynamics of an airframe without controls.
+/// (entries beyond the airframe's controls are unused), and the throttle of its thrust items.
+/// All zero by default: no deflection, power off, the forces of an airframe without controls.
 struct Controls {
   std::array<double, max_controls> deflection{};  ///< rad, per control
+  /// The throttle of every thrust item (propulsion.hpp): 0 power off (the default; no thrust
+  /// is computed), 1 full power; taken as it is, the thrust linear in it.
+  double throttle = 0.0;
   double& operator[](int i) { return deflection[static_cast<std::size_t>(i)]; }
   double operator[](int i) const { return deflection[static_cast<std::size_t>(i)]; }
 };

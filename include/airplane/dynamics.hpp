@@ -8,6 +8,7 @@
 
 #include "airplane/aero.hpp"
 #include "airplane/airframe.hpp"
+#include "airplane/propulsion.hpp"
 #include "airplane/state.hpp"
 #include "airplane/units.hpp"
 
@@ -29,14 +30,15 @@ struct Environment {
 ///   dq_nb/dt   = q_nb * (0, omega_b) / 2
 ///   dv_b/dt    = F_b / m + R_nb^T g_n - omega_b x v_b
 ///   domega_b/dt= I^-1 (M_b - omega_b x I omega_b)
-/// with F_b, M_b the aerodynamic wrench about the CG (with env.controls) and the density of the US
+/// with F_b, M_b the aerodynamic wrench about the CG (with env.controls) plus the thrust items'
+/// (propulsion.hpp, with env.controls.throttle; nothing at throttle 0) and the density of the US
 /// Standard Atmosphere 1976 at the current altitude (or env.density when set). The quaternion is
 /// normalised before it is turned into a rotation matrix, so the intermediate stages of an
 /// integrator may drift off unit norm. Throws OutsideAtmosphere (error.hpp) when the altitude
 /// leaves the atmosphere model (-5 km ... 80 km).
 StateDerivative derivative(const Airframe& airframe, const State& x, const Environment& env = {});
 
-/// Net force and moment about the CG (aerodynamics plus gravity), body axes, at state x.
+/// Net force and moment about the CG (aerodynamics, thrust and gravity), body axes, at state x.
 Wrench total_wrench(const Airframe& airframe, const State& x, const Environment& env = {});
 
 }  // namespace airplane

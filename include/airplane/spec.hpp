@@ -166,6 +166,20 @@ struct PanelSpec {
   SourceLocation airfoil_where;  ///< its airfoil's value (empty: use `where`)
 };
 
+/// A thrust item: a propeller (or any thruster) of the airframe, pushing along `direction` at
+/// `position` with a thrust that the throttle scales and the airspeed and the density reduce
+/// (propulsion.hpp; docs/equations.md, "Propulsion"):
+///   T = throttle T0 (1 - V_a / V0) rho / rho0, V_a clamped to [0, V0].
+struct ThrustSpec {
+  std::string name;
+  Vec3 position = Vec3::Zero();    ///< m, the point the thrust acts at (propeller hub), datum
+  Vec3 direction = Vec3::UnitX();  ///< unit, the thrust line's direction, datum axes
+  double static_thrust = 0.0;      ///< N, T0: at full throttle, at rest, at sea level
+  double zero_thrust_speed = 0.0;  ///< m/s, V0: the axial speed at which the thrust is zero
+  SourceLocation where;            ///< the item in its file
+  SourceLocation name_where;       ///< its name's value (empty: use `where`)
+};
+
 /// A named airfoil table of the spec.
 struct AirfoilSpec {
   std::string name;
@@ -184,6 +198,8 @@ struct AirframeSpec {
   std::vector<PointMassSpec> masses;
   std::vector<SurfaceSpec> surfaces;
   std::vector<PanelSpec> panels;
+  /// The thrust items ([[thrust]]); none: a glider, power off.
+  std::vector<ThrustSpec> thrusts;
   /// Why the model has no masses, when it may lack them (an AVL geometry without its mass
   /// file, io/avl_model.hpp): compile() then gives it a nominal mass of 1 kg with a unit
   /// inertia at the datum, so that its geometry can be shown, and Airframe::no_mass keeps the

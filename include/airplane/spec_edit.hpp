@@ -18,7 +18,7 @@ namespace airplane {
 /// surface (SpecEdit::item the surface, SpecEdit::section_index the section); `control` and
 /// `surface_mass` are the keys of a section's controls and a surface's station masses, which
 /// the model file's reader checks and no edit addresses.
-enum class SpecSection { airfoil, mass, surface, panel, section, control, surface_mass };
+enum class SpecSection { airfoil, mass, surface, panel, section, control, surface_mass, thrust };
 
 /// The number an edit replaces. Which fields each section has:
 ///   airfoil: cd0 (the table's minimum drag, dimensionless);
@@ -31,7 +31,8 @@ enum class SpecSection { airfoil, mass, surface, panel, section, control, surfac
 ///            incidence (rad), dihedral (rad) (the axes are made again from both angles);
 ///   section: leading_edge (m, component 0 ... 2), chord (m), incidence (rad), strips (a whole
 ///            number), spacing (AVL's Sspace), dihedral (rad: of the segment from this section
-///            outwards, by rotating the sections outboard of it, sections.hpp).
+///            outwards, by rotating the sections outboard of it, sections.hpp);
+///   thrust:  position (m, component 0 ... 2), static_thrust (N), zero_thrust_speed (m/s).
 /// Of a sectioned surface, `dihedral` is the inboard segment's (set_segment_dihedral() of
 /// segment 0) and `incidence` the root section's (every section's incidence moved by the same
 /// amount, keeping the twist); root, span, area and strip_mass are not its fields.
@@ -56,7 +57,9 @@ enum class SpecField {
   hinge_xc,
   mirror_sign,
   station,
-  chord_fraction
+  chord_fraction,
+  static_thrust,
+  zero_thrust_speed
 };
 
 const char* to_string(SpecSection section);

@@ -672,6 +672,12 @@ AvlExport export_avl(const AirframeSpec& spec) {
                                SourceLocation{});
     g.surfaces.push_back(std::move(f));
   }
+  // AVL has no propulsion: the thrust items are left out, and said so.
+  for (const ThrustSpec& t : spec.thrusts)
+    out.notes.push_back(
+        fmt::format("thrust '{}' not written: AVL has no propulsion (its geometry "
+                    "and masses fly power-off as the model does at throttle 0)",
+                    t.name));
   // Every mass of the compiled airframe (items, strip and station masses) at its own CG, datum
   // axes, with its own inertia.
   AvlMass& m = out.mass;

@@ -37,7 +37,7 @@ toml::table parse_toml(std::string_view text, const std::string& label) {
   if (text.find_first_not_of(" \t\r\n") == std::string_view::npos)
     throw InputError({label},
                      "the file is empty: expected a model ([model], [[mass]], "
-                     "[[surface]], [[panel]], [[airfoil]])");
+                     "[[surface]], [[panel]], [[airfoil]], [[thrust]])");
   toml::table root = io::parse_toml(text, label);
   if (root.empty())
     throw InputError({label},
@@ -383,6 +383,29 @@ PanelSpec read_panel(const toml::table& t, const std::string& file, std::size_t 
   return p;
 }
 
+// A thrust item: its point, its direction (datum axes, +x unless given) and its thrust law's
+// T0 and V0 (propulsion.hpp).
+ThrustSpec read_thrust(const toml::table& t, const std::string& file, std::size_t index) {
+  constexpr SpecSection thrust = SpecSection::thrust;
+  Fields f(t, file, item_context(t, "thrust", index));
+  ThrustSpec p;
+  p.where = f.where();
+  p.name = item_name(f, p.name_where);
+  p.position = f.vector("position", Dimension::length);
+  if (const auto d = f.optional_plain_vector("direction")) {
+    // A stable norm: a direction written as [1e200, 0, 0] is still a direction.
+    if (!(d->stableNorm() > 1e-9) || !d->allFinite())
+      f.fail(*f.node("direction"), "direction",
+             "expected a direction [x, y, z] (datum axes), found a zero-length vector");
+    p.direction = d->stableNormalized();
+  }
+  p.static_thrust = f.quantity("static_thrust", Dimension::force, check(thrust, "static_thrust"));
+  p.zero_thrust_speed =
+      f.quantity("zero_thrust_speed", Dimension::velocity, check(thrust, "zero_thrust_speed"));
+  f.finish();
+  return p;
+}
+
 }  // namespace
 
 AirframeSpec parse_model(std::string_view text, const std::string& file_label,
@@ -483,6 +506,8 @@ AirframeSpec parse_model(std::string_view text, const std::string& file_label,
     spec.surfaces.push_back(read_surface(*t, file_label, spec.surfaces.size()));
   for (const toml::table* t : items_of(top, "panel"))
     spec.panels.push_back(read_panel(*t, file_label, spec.panels.size()));
+  for (const toml::table* t : items_of(top, "thrust"))
+    spec.thrusts.push_back(read_thrust(*t, file_label, spec.thrusts.size()));
   top.finish();
   return spec;
 }

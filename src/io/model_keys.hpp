@@ -112,6 +112,10 @@ inline const std::vector<NumberKey>& number_keys() {
        Dimension::length,
        {0.0, 1.0, false, "from 0 to 1"},
        SpecField::chord_fraction},
+      {thrust, "position", vector, Dimension::length, any, SpecField::position},
+      {thrust, "static_thrust", quantity, Dimension::force, positive(), SpecField::static_thrust},
+      {thrust, "zero_thrust_speed", quantity, Dimension::velocity, positive(),
+       SpecField::zero_thrust_speed},
   };
   return keys;
 }
@@ -141,6 +145,8 @@ inline std::vector<std::string> other_keys(SpecSection section) {
       return {"name", "hinge_axis"};
     case SpecSection::surface_mass:
       return {"name"};
+    case SpecSection::thrust:
+      return {"name", "direction"};
   }
   return {};
 }

@@ -39,11 +39,11 @@ OverrideKey split_key(const Override& o) {
   k.item = o.key.substr(d1 + 1, d2 - d1 - 1);
   k.key = o.key.substr(d2 + 1);
   bool known = false;
-  for (SpecSection s :
-       {SpecSection::airfoil, SpecSection::mass, SpecSection::surface, SpecSection::panel})
+  for (SpecSection s : {SpecSection::airfoil, SpecSection::mass, SpecSection::surface,
+                        SpecSection::panel, SpecSection::thrust})
     if (k.section_name == to_string(s)) k.section = s, known = true;
   if (!known)
-    throw bad(fmt::format("unknown section '{}' (expected airfoil, mass, surface or panel)",
+    throw bad(fmt::format("unknown section '{}' (expected airfoil, mass, surface, panel or thrust)",
                           k.section_name));
   if (const auto lb = k.key.find('['); lb != std::string::npos) {
     const auto rb = k.key.find(']', lb);
@@ -77,6 +77,9 @@ std::vector<std::string> item_names(const AirframeSpec& spec, SpecSection sectio
       break;
     case SpecSection::panel:
       add(spec.panels);
+      break;
+    case SpecSection::thrust:
+      add(spec.thrusts);
       break;
     case SpecSection::section:
     case SpecSection::control:

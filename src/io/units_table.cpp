@@ -38,6 +38,8 @@ constexpr UnitEntry unit_table[] = {
     {Dimension::inertia, "kg_m2", 1.0},
     {Dimension::inertia, "lb_ft2", units::lb* units::ft2},
     {Dimension::inertia, "lb_in2", units::lb* units::inch* units::inch},
+    {Dimension::force, "lbf", units::lbf},
+    {Dimension::force, "N", 1.0},
 };
 
 }  // namespace
@@ -58,6 +60,8 @@ const char* dimension_name(Dimension d) {
       return "an angular rate";
     case Dimension::inertia:
       return "a moment of inertia";
+    case Dimension::force:
+      return "a force";
   }
   return "a quantity";
 }

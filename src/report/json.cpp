@@ -338,9 +338,19 @@ Json info_json(const Airframe& af) {
              {"hinge_axis", to_json(p.hinge_axis_b)}});
     controls.push_back({{"name", af.controls[c]}, {"panels", panels}});
   }
+  // The thrust items: where each pushes, along what, and its thrust law (propulsion.hpp).
+  Json thrust = Json::array();
+  for (const Thrust& t : af.thrusts)
+    thrust.push_back({{"name", t.name},
+                      {"position_ft", to_json(Vec3((t.r_cg_b + af.cg_datum) / u::ft))},
+                      {"from_cg_ft", to_json(Vec3(t.r_cg_b / u::ft))},
+                      {"direction", to_json(t.e_b)},
+                      {"static_thrust_lbf", t.static_thrust / u::lbf},
+                      {"zero_thrust_speed_kt", t.zero_thrust_speed / u::kt}});
   Json info = {{"model", af.name},
                {"file", af.source},
                {"controls", controls},
+               {"thrust", std::move(thrust)},
                {"weight_lb", af.mass / u::lb},
                {"mass_kg", af.mass},
                {"cg_ft", to_json(Vec3(af.cg_datum / u::ft))},

@@ -259,6 +259,23 @@ def test_info_matches_the_cli(model):
     assert model.info(dihedral_deg=5)["dihedral_deg"] == pytest.approx(5.0)
 
 
+def test_controls_and_thrust_are_visible():
+    glider = airplane.load()
+    assert glider.controls == [] and not glider.has_propulsion
+    assert glider.info()["thrust"] == []
+    m = airplane.load("cessna150-controls")
+    assert m.controls == ["aileron", "elevator", "rudder"]
+    assert m.has_propulsion
+    (t,) = m.info()["thrust"]
+    (cli,) = cli_json("info", "cessna150-controls")["thrust"]
+    assert t["name"] == cli["name"] == "propeller"
+    for k in ["position_ft", "from_cg_ft", "direction"]:
+        assert isinstance(t[k], np.ndarray) and t[k].shape == (3,)
+        assert np.allclose(t[k], cli[k], rtol=1e-12, atol=1e-12), k
+    assert t["static_thrust_lbf"] == pytest.approx(cli["static_thrust_lbf"], rel=1e-12)
+    assert t["zero_thrust_speed_kt"] == pytest.approx(cli["zero_thrust_speed_kt"], rel=1e-12)
+
+
 BARE = """
 [model]
 name = "bare"
