@@ -78,6 +78,7 @@ add_library(airplane_lib
   src/spec_edit.cpp
   src/study/cases.cpp
   src/study/convergence.cpp
+  src/study/envelope.cpp
   src/study/induced_flow.cpp
   src/study/lattice_convergence.cpp
   src/study/neutral_dihedral.cpp
@@ -168,6 +169,7 @@ add_executable(airplane
   apps/airplane/cmd_modes.cpp
   apps/airplane/cmd_paper.cpp
   apps/airplane/cmd_planforms.cpp
+  apps/airplane/cmd_envelope.cpp
   apps/airplane/cmd_rule.cpp
   apps/airplane/cmd_simulate.cpp
   apps/airplane/cmd_sweep.cpp

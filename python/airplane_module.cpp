@@ -239,13 +239,15 @@ py::dict case_dict(const CaseResult& c) {
 
 // The dihedral values of a sweep: (FROM, TO, STEP), "FROM:TO:STEP", one number, or any
 // sequence of numbers.
-std::vector<double> sweep_values(const py::handle& spec) {
+// Values given as (FROM, TO, STEP), "FROM:TO:STEP", one number or a list, for the argument
+// `name`; dihedral angles are checked as such.
+std::vector<double> sweep_values(const py::handle& spec, const char* name = "dihedral_deg") {
   std::vector<double> values;
   if (py::isinstance<py::str>(spec)) {
-    values = parse_range(spec.cast<std::string>(), "dihedral_deg");
+    values = parse_range(spec.cast<std::string>(), name);
   } else if (py::isinstance<py::tuple>(spec) && py::len(spec) == 3) {
     const auto r = spec.cast<std::vector<double>>();
-    values = range_values(r[0], r[1], r[2], "dihedral_deg");
+    values = range_values(r[0], r[1], r[2], name);
   } else if (PyNumber_Check(spec.ptr()) && !py::isinstance<py::sequence>(spec) &&
              !py::hasattr(spec, "__len__")) {
     values = {spec.cast<double>()};
@@ -253,14 +255,14 @@ std::vector<double> sweep_values(const py::handle& spec) {
     try {
       values = spec.cast<std::vector<double>>();
     } catch (const py::cast_error&) {
-      throw InputError({"dihedral_deg"},
-                       fmt::format("expected (FROM, TO, STEP), 'FROM:TO:STEP' or a list of "
-                                   "numbers, found {}",
-                                   py::repr(spec).cast<std::string>()));
+      throw InputError({name}, fmt::format("expected (FROM, TO, STEP), 'FROM:TO:STEP' or a list of "
+                                           "numbers, found {}",
+                                           py::repr(spec).cast<std::string>()));
     }
   }
-  if (values.empty()) throw InputError({"dihedral_deg"}, "expected at least one value");
-  for (double g : values) check_dihedral(g);
+  if (values.empty()) throw InputError({name}, "expected at least one value");
+  if (std::string_view(name) == "dihedral_deg")
+    for (double g : values) check_dihedral(g);
   return values;
 }
 
@@ -387,6 +389,79 @@ class Model {
                "neutral_dihedral_deg"_a = n.dihedral / u::deg);
     if (!n.found) d["neutral_dihedral_note"] = n.message;
     return d;
+  }
+
+  // The envelope study (study/envelope.hpp) as NumPy arrays, one entry per speed.
+  py::dict envelope(const py::object& cas_kt, bool level, double altitude_ft, int threads) const {
+    if (threads < 0)
+      throw InputError({"threads"},
+                       fmt::format("expected 0 (all cores) or more, found {}", threads));
+    EnvelopeOptions o;
+    for (double v : sweep_values(cas_kt, "cas_kt")) {
+      if (!(v > 0.0))
+        throw InputError({"cas_kt"}, fmt::format("expected airspeeds > 0 kt, found {}", v));
+      o.cas.push_back(v * u::kt);
+    }
+    o.altitude = altitude_m(altitude_ft);
+    o.level = level;
+    o.threads = threads;
+    std::vector<EnvelopeCase> cases;
+    {
+      py::gil_scoped_release unlocked;
+      cases = airplane::envelope(spec_, o);
+    }
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    std::vector<double> cas, alpha, cl, gamma, throttle, gamma0, rule, alpha_w, alpha_w0;
+    std::vector<std::string> names;
+    for (const EnvelopeCase& c : cases)
+      for (const TrimControl& k : c.trim.control_values)
+        if (std::find(names.begin(), names.end(), k.name) == names.end()) names.push_back(k.name);
+    std::map<std::string, std::vector<double>> controls;
+    std::vector<std::string> mode_names;
+    for (const EnvelopeCase& c : cases)
+      for (const Mode& m : c.modes)
+        if (std::find(mode_names.begin(), mode_names.end(), m.name) == mode_names.end())
+          mode_names.push_back(m.name);
+    std::map<std::string, std::vector<std::complex<double>>> modes;
+    py::list trimmed, messages;
+    for (const EnvelopeCase& c : cases) {
+      const bool t = c.trimmed;
+      const TrimResult& f = c.trim.flight;
+      cas.push_back(c.cas / u::kt);
+      alpha.push_back(t ? f.alpha / u::deg : nan);
+      cl.push_back(t ? f.cl : nan);
+      gamma.push_back(t ? f.gamma / u::deg : nan);
+      throttle.push_back(t ? c.trim.throttle : nan);
+      gamma0.push_back(t && c.neutral.found ? c.neutral.dihedral / u::deg : nan);
+      rule.push_back(t ? c.rule.gamma0 / u::deg : nan);
+      alpha_w.push_back(t ? c.rule.alpha_w / u::deg : nan);
+      alpha_w0.push_back(t ? c.rule.alpha_w0 / u::deg : nan);
+      for (const std::string& n : names) {
+        double v = nan;
+        for (const TrimControl& k : c.trim.control_values)
+          if (t && k.name == n) v = k.value / u::deg;
+        controls[n].push_back(v);
+      }
+      for (const std::string& n : mode_names) {
+        const Mode* m = mode_named(c.modes, n);
+        modes[n].push_back(m ? m->eigenvalue : std::complex<double>(nan, nan));
+      }
+      trimmed.append(t);
+      messages.append(c.message);
+    }
+    py::dict controls_out, modes_out;
+    for (auto& [n, v] : controls) controls_out[py::str(n)] = to_numpy(std::move(v));
+    for (auto& [n, v] : modes) modes_out[py::str(n)] = py::array_t<std::complex<double>>(
+                                   static_cast<py::ssize_t>(v.size()), v.data());
+    return py::dict("model"_a = name_, "cas_kt"_a = to_numpy(std::move(cas)),
+                    "trimmed"_a = py::module_::import("numpy").attr("array")(trimmed, "dtype"_a = "bool"), "message"_a = messages,
+                    "alpha_deg"_a = to_numpy(std::move(alpha)), "cl"_a = to_numpy(std::move(cl)),
+                    "gamma_deg"_a = to_numpy(std::move(gamma)),
+                    "throttle"_a = to_numpy(std::move(throttle)), "controls_deg"_a = controls_out,
+                    "neutral_dihedral_deg"_a = to_numpy(std::move(gamma0)),
+                    "rule_gamma0_deg"_a = to_numpy(std::move(rule)),
+                    "alpha_w_deg"_a = to_numpy(std::move(alpha_w)),
+                    "alpha_w0_deg"_a = to_numpy(std::move(alpha_w0)), "modes"_a = modes_out);
   }
 
   py::dict rule(std::optional<double> dihedral_deg, double altitude_ft) const {
@@ -625,6 +700,29 @@ void define_module(py::module_& m) {
            "    history (dict of arrays t_s, p_rad_s, q_rad_s, r_rad_s, phi_deg, altitude_ft,\n"
            "    every 10th step)), neutral_dihedral_deg (NaN when not found, with\n"
            "    neutral_dihedral_note saying why).")
+      .def("envelope", &Model::envelope, py::arg("cas_kt") = py::make_tuple(60.0, 110.0, 10.0),
+           py::arg("level") = false, py::arg("altitude_ft") = default_altitude_ft,
+           py::arg("threads") = 0,
+           "The envelope, like `airplane envelope --json`: at each calibrated airspeed the\n"
+           "trim (the elevator, and with level=True the throttle, as unknowns), its modes and\n"
+           "the neutral dihedral at that speed beside the rule of thumb.\n\n"
+           "Parameters\n"
+           "----------\n"
+           "cas_kt : (FROM, TO, STEP), 'FROM:TO:STEP', a number or a list\n"
+           "    Calibrated airspeeds, kt.\n"
+           "level : bool\n"
+           "    Level flight (the model needs propulsion); else the power-off glide.\n"
+           "altitude_ft : float\n"
+           "threads : int\n"
+           "    0: all cores.\n\n"
+           "Returns\n"
+           "-------\n"
+           "dict\n"
+           "    model; NumPy arrays, one entry per speed (NaN where there is no trim):\n"
+           "    cas_kt, trimmed (bool), alpha_deg, cl, gamma_deg, throttle,\n"
+           "    neutral_dihedral_deg, rule_gamma0_deg, alpha_w_deg, alpha_w0_deg; message (list:\n"
+           "    why a speed has no trim); controls_deg and modes (dicts of arrays by control\n"
+           "    and mode name; the modes' complex eigenvalues, 1/s).")
       .def("rule", &Model::rule, py::arg("dihedral_deg") = py::none(),
            py::arg("altitude_ft") = default_altitude_ft,
            "The note's rule of thumb Gamma0 = kappa (b / l_f) (alpha_w - alpha_w0), eq. (1),\n"

@@ -9,6 +9,7 @@ add_executable(airplane_tests
   unit/airframe_test.cpp
   unit/controls_test.cpp
   unit/propulsion_test.cpp
+  unit/envelope_test.cpp
   unit/atomic_file_test.cpp
   unit/avl_file_test.cpp
   unit/avl_model_test.cpp

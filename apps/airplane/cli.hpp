@@ -113,6 +113,7 @@ void add_modes(CLI::App& app, Registry& r);
 void add_sweep(CLI::App& app, Registry& r);
 void add_rule(CLI::App& app, Registry& r);
 void add_planforms(CLI::App& app, Registry& r);
+void add_envelope(CLI::App& app, Registry& r);
 void add_converge(CLI::App& app, Registry& r);
 void add_paper(CLI::App& app, Registry& r);
 void add_draw(CLI::App& app, Registry& r);

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <limits>
 
 #include "airplane/units.hpp"
 
@@ -276,6 +277,48 @@ Json to_json(const PlanformResult& p, const PlanformResult& reference) {
           {"ratio_simulated", p.neutral.dihedral / reference.neutral.dihedral},
           {"ratio_kappa_exact", p.kappa_exact / reference.kappa_exact},
           {"ratio_kappa_model", p.kappa_model / reference.kappa_model}};
+}
+
+Json to_json(const EnvelopeCase& c) {
+  constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+  const TrimResult& f = c.trim.flight;
+  Json controls = Json::object();
+  for (const TrimControl& k : c.trim.control_values) controls[k.name] = k.value / u::deg;
+  Json modes = Json::array();
+  for (const Mode& m : c.modes) modes.push_back(to_json(m, false));
+  Json j = {{"cas_kt", c.cas / u::kt}, {"trimmed", c.trimmed}};
+  if (!c.trimmed) j["message"] = c.message;
+  j["alpha_deg"] = c.trimmed ? f.alpha / u::deg : nan;
+  j["cl"] = c.trimmed ? f.cl : nan;
+  j["controls_deg"] = std::move(controls);
+  if (c.trim.has_propulsion) j["throttle"] = c.trimmed ? c.trim.throttle : nan;
+  j["gamma_deg"] = c.trimmed ? f.gamma / u::deg : nan;
+  j["neutral_dihedral_deg"] = c.trimmed && c.neutral.found ? c.neutral.dihedral / u::deg : nan;
+  if (c.trimmed && !c.neutral.found) j["neutral_message"] = c.neutral.message;
+  j["rule_gamma0_deg"] = c.trimmed ? c.rule.gamma0 / u::deg : nan;
+  j["rule"] = {{"kappa", c.trimmed ? c.rule.kappa : nan},
+               {"span_ft", c.trimmed ? c.rule.span / u::ft : nan},
+               {"fin_arm_ft", c.trimmed ? c.rule.fin_arm / u::ft : nan},
+               {"alpha_w_deg", c.trimmed ? c.rule.alpha_w / u::deg : nan},
+               {"alpha_w0_deg", c.trimmed ? c.rule.alpha_w0 / u::deg : nan}};
+  j["modes"] = std::move(modes);
+  if (c.trimmed) j["trim"] = to_json(c.trim);
+  return j;
+}
+
+Json to_json(const TrimSpeedPoint& p) {
+  constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+  const TrimResult& f = p.trim.flight;
+  Json j = {{"elevator_deg", p.elevator / u::deg}, {"trimmed", p.trimmed}};
+  if (!p.trimmed) j["message"] = p.message;
+  j["cas_kt"] = p.trimmed ? f.cas / u::kt : nan;
+  j["tas_kt"] = p.trimmed ? f.tas / u::kt : nan;
+  j["alpha_deg"] = p.trimmed ? f.alpha / u::deg : nan;
+  j["cl"] = p.trimmed ? f.cl : nan;
+  j["gamma_deg"] = p.trimmed ? f.gamma / u::deg : nan;
+  j["throttle"] = p.trimmed ? p.trim.throttle : nan;
+  j["within_limits"] = p.trimmed && p.trim.within_limits;
+  return j;
 }
 
 Json info_json(const Airframe& af) {

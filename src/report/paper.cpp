@@ -776,15 +776,261 @@ void induced_flow_section(Page& page, const NoteReproduction& r) {
   page.set("induced_alpha_lattice", num(f.lattice_trim.alpha / u::deg, 2));
 }
 
+// Beyond the note: the envelope (study/envelope.hpp) of the controls model and its planform
+// variants: the neutral dihedral against the wing's angle of attack beside the rule's straight
+// line, the root locus against speed, the trim speed polar.
+void envelope_section(Page& page, const NoteReproduction& r) {
+  const std::vector<PlanformEnvelope>& env = r.envelope;
+  const PlanformEnvelope& ref = env.front();
+  const auto x_of = [](const EnvelopeCase& c) {  // alpha_w - alpha_w0, deg
+    return (c.rule.alpha_w - c.rule.alpha_w0) / u::deg;
+  };
+  const auto gamma0_of = [](const EnvelopeCase& c) {
+    return c.trimmed && c.neutral.found ? c.neutral.dihedral / u::deg : NAN;
+  };
+
+  // The table: per speed, each planform's wing angle of attack, C_L, elevator, Γ0 and rule.
+  std::vector<std::string> columns = {"CAS, kt"};
+  for (const PlanformEnvelope& p : env) {
+    const std::string w = to_string(p.planform);
+    for (const char* c : {"α_w − α_w0, deg", "C_L", "elevator, deg", "Γ0 simulated, deg",
+                          "Γ0 rule, deg"})
+      columns.push_back(fmt::format("{}: {}", w, c));
+  }
+  Table t{"envelope-gamma0",
+          "The neutral dihedral across the speed range (power-off glide, each dihedral trimmed "
+          "at the speed with the elevator) beside the rule with that speed's α_w",
+          columns,
+          {}};
+  for (std::size_t i = 0; i < r.envelope_cas.size(); ++i) {
+    std::vector<Cell> row = {r.envelope_cas[i] / u::kt};
+    for (const PlanformEnvelope& p : env) {
+      const EnvelopeCase& c = p.cases[i];
+      row.push_back(c.trimmed ? x_of(c) : NAN);
+      row.push_back(c.trimmed ? c.trim.flight.cl : NAN);
+      row.push_back(c.trimmed ? elevator_of(c.trim) / u::deg : NAN);
+      row.push_back(gamma0_of(c));
+      row.push_back(c.trimmed ? p.gamma0_rule_exact[i] / u::deg : NAN);
+    }
+    t.rows.push_back(std::move(row));
+  }
+  page.table(t, 4);
+
+  // Level flight of the reference model: the throttle, the elevator and Γ0.
+  Table lv{"envelope-level",
+           "Level flight of " + ref.model + " (throttle and elevator unknowns) beside its glide",
+           {"CAS, kt", "throttle", "elevator level, deg", "elevator glide, deg", "θ level, deg",
+            "θ glide, deg", "Γ0 level, deg", "Γ0 glide, deg", "Γ0 rule level, deg"},
+           {}};
+  for (std::size_t i = 0; i < r.envelope_level.size(); ++i) {
+    const EnvelopeCase& l = r.envelope_level[i];
+    const EnvelopeCase& g = ref.cases[i];
+    lv.rows.push_back({r.envelope_cas[i] / u::kt, l.trimmed ? l.trim.throttle : NAN,
+                       l.trimmed ? elevator_of(l.trim) / u::deg : NAN,
+                       g.trimmed ? elevator_of(g.trim) / u::deg : NAN,
+                       l.trimmed ? l.trim.flight.theta / u::deg : NAN,
+                       g.trimmed ? g.trim.flight.theta / u::deg : NAN, gamma0_of(l), gamma0_of(g),
+                       l.trimmed ? l.rule.gamma0 / u::deg : NAN});
+  }
+  page.table(lv, 4);
+
+  // The figure the note never drew: Γ0 against α_w - α_w0, simulation and the rule's lines.
+  PlotSpec f;
+  f.title = "Neutral dihedral against the wing's angle of attack, 55 … 120 kt";
+  f.x_label = "α_w − α_w0 (trimmed glide), deg";
+  f.y_label = "neutral dihedral Γ0, deg";
+  const Marker markers[] = {Marker::circle, Marker::square, Marker::diamond, Marker::triangle,
+                            Marker::cross};
+  for (std::size_t k = 0; k < env.size(); ++k) {
+    const PlanformEnvelope& p = env[k];
+    PlotSeries sim{fmt::format("{}: simulated", to_string(p.planform)),
+                   {}, {}, static_cast<int>(k), true, false, markers[k % 5], 1.5};
+    PlotSeries rule{fmt::format("{}: rule, κ = {:.3f}", to_string(p.planform), p.kappa_exact),
+                    {}, {}, static_cast<int>(k), true, true, Marker::none, 1.2};
+    for (std::size_t i = 0; i < p.cases.size(); ++i) {
+      const EnvelopeCase& c = p.cases[i];
+      if (!c.trimmed) continue;
+      sim.x.push_back(x_of(c));
+      sim.y.push_back(gamma0_of(c));
+      rule.x.push_back(x_of(c));
+      rule.y.push_back(p.gamma0_rule_exact[i] / u::deg);
+    }
+    f.series.push_back(sim);
+    f.series.push_back(rule);
+  }
+  f.legend = PlotSpec::Legend::outside_right;
+  page.file("fig-envelope-gamma0.svg", plot_svg(f));
+
+  // Γ0 against speed, and the trim's C_L on the same speeds.
+  PlotSpec fv;
+  fv.title = "Neutral dihedral against speed";
+  fv.x_label = "calibrated airspeed, kt";
+  fv.y_label = "neutral dihedral Γ0, deg";
+  for (std::size_t k = 0; k < env.size(); ++k) {
+    const PlanformEnvelope& p = env[k];
+    PlotSeries sim{fmt::format("{}: simulated", to_string(p.planform)),
+                   {}, {}, static_cast<int>(k), true, false, markers[k % 5], 1.5};
+    PlotSeries rule{fmt::format("{}: rule", to_string(p.planform)),
+                    {}, {}, static_cast<int>(k), true, true, Marker::none, 1.2};
+    for (std::size_t i = 0; i < p.cases.size(); ++i) {
+      sim.x.push_back(r.envelope_cas[i] / u::kt);
+      sim.y.push_back(gamma0_of(p.cases[i]));
+      rule.x.push_back(r.envelope_cas[i] / u::kt);
+      rule.y.push_back(p.gamma0_rule_exact[i] / u::deg);
+    }
+    fv.series.push_back(sim);
+    fv.series.push_back(rule);
+  }
+  PlotSeries level{"rectangular, level flight: simulated", {}, {}, 3, true, false,
+                   Marker::cross, 1.5};
+  for (std::size_t i = 0; i < r.envelope_level.size(); ++i) {
+    level.x.push_back(r.envelope_cas[i] / u::kt);
+    level.y.push_back(gamma0_of(r.envelope_level[i]));
+  }
+  fv.series.push_back(level);
+  fv.legend = PlotSpec::Legend::outside_right;
+  page.file("fig-envelope-gamma0-speed.svg", plot_svg(fv));
+
+  // Root locus against speed: every mode of the reference model's glide.
+  std::vector<std::string> names;
+  for (const EnvelopeCase& c : ref.cases)
+    for (const Mode& m : c.modes)
+      if (std::find(names.begin(), names.end(), m.name) == names.end()) names.push_back(m.name);
+  Table ml{"envelope-modes",
+           "Modes of " + ref.model + "'s glide against speed (eigenvalues, 1/s)",
+           {"CAS, kt"},
+           {}};
+  for (const std::string& n : names) ml.columns.push_back(n);
+  for (std::size_t i = 0; i < ref.cases.size(); ++i) {
+    std::vector<Cell> row = {r.envelope_cas[i] / u::kt};
+    for (const std::string& n : names) {
+      const Mode* m = mode_named(ref.cases[i].modes, n);
+      row.push_back(eigenvalue_text(m ? m->eigenvalue : std::complex<double>(NAN, NAN)));
+    }
+    ml.rows.push_back(std::move(row));
+  }
+  page.table(ml, 5);
+  const auto locus = [&](bool slow) {
+    PlotSpec p;
+    p.title = slow ? "Root locus against speed, 55 … 120 kt: slow modes"
+                   : "Root locus against speed, 55 … 120 kt: all modes";
+    p.x_label = "real part, 1/s";
+    p.y_label = "imaginary part, rad/s";
+    for (std::size_t k = 0; k < names.size(); ++k) {
+      if (slow && names[k] != "phugoid" && names[k] != "spiral") continue;
+      PlotSeries s{names[k], {}, {}, static_cast<int>(k), true, false, markers[k % 5], 1.0};
+      for (const EnvelopeCase& c : ref.cases)
+        if (const Mode* m = mode_named(c.modes, names[k])) {
+          s.x.push_back(m->eigenvalue.real());
+          s.y.push_back(m->eigenvalue.imag());
+        }
+      p.series.push_back(s);
+    }
+    p.references = {{true, 0.0, ""}};
+    return plot_svg(p);
+  };
+  page.file("fig-envelope-root-locus.svg", locus(false));
+  page.file("fig-envelope-root-locus-slow.svg", locus(true));
+
+  // The trim speed polar.
+  Table tp{"trim-speed-polar",
+           "Trim speed polar of " + ref.model + ": the power-off glide each elevator holds",
+           {"elevator, deg", "CAS, kt", "α, deg", "C_L", "γ, deg", "within the stops"},
+           {}};
+  PlotSpec sp, ap;
+  sp.title = "Trim speed polar: speed against elevator";
+  sp.x_label = "elevator deflection, deg (negative: trailing edge up)";
+  sp.y_label = "trimmed calibrated airspeed, kt";
+  ap.title = "Trim speed polar: angle of attack against elevator";
+  ap.x_label = sp.x_label;
+  ap.y_label = "trimmed angle of attack α, deg";
+  PlotSeries sv{"", {}, {}, 0, true, false, Marker::circle, 1.5};
+  PlotSeries av{"", {}, {}, 1, true, false, Marker::square, 1.5};
+  for (const TrimSpeedPoint& q : r.polar) {
+    const TrimResult& fl = q.trim.flight;
+    tp.rows.push_back({q.elevator / u::deg, q.trimmed ? fl.cas / u::kt : NAN,
+                       q.trimmed ? fl.alpha / u::deg : NAN, q.trimmed ? fl.cl : NAN,
+                       q.trimmed ? fl.gamma / u::deg : NAN,
+                       std::string(q.trimmed ? (q.trim.within_limits ? "yes" : "no") : "–")});
+    if (!q.trimmed) continue;
+    sv.x.push_back(q.elevator / u::deg);
+    sv.y.push_back(fl.cas / u::kt);
+    av.x.push_back(q.elevator / u::deg);
+    av.y.push_back(fl.alpha / u::deg);
+  }
+  sp.series = {sv};
+  ap.series = {av};
+  sp.legend = ap.legend = PlotSpec::Legend::none;
+  page.table(tp, 4);
+  page.file("fig-trim-speed-polar.svg", plot_svg(sp));
+  page.file("fig-trim-speed-polar-alpha.svg", plot_svg(ap));
+
+  // The words, from the numbers: the least-squares line of the simulated Γ0 against
+  // alpha_w - alpha_w0 beside the rule's (through the origin, slope kappa b / l_f), and where
+  // the two agree within 10 %.
+  std::string fits, agreement;
+  for (const PlanformEnvelope& p : env) {
+    double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0, rule_slope = NAN;
+    double lo = NAN, hi = NAN, worst = 0.0;
+    for (std::size_t i = 0; i < p.cases.size(); ++i) {
+      const EnvelopeCase& c = p.cases[i];
+      const double g = gamma0_of(c);
+      if (!std::isfinite(g)) continue;
+      const double x = x_of(c), rule = p.gamma0_rule_exact[i] / u::deg;
+      n += 1, sx += x, sy += g, sxx += x * x, sxy += x * g;
+      rule_slope = rule / x;
+      worst = std::max(worst, std::abs(g / rule - 1.0));
+      if (std::abs(g / rule - 1.0) <= 0.1) {
+        const double v = r.envelope_cas[i] / u::kt;
+        lo = std::isfinite(lo) ? std::min(lo, v) : v;
+        hi = std::isfinite(hi) ? std::max(hi, v) : v;
+      }
+    }
+    const double slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
+    const double intercept = (sy - slope * sx) / n;
+    fits += fmt::format("<li>{}: Γ0 = {:.3f} (α_w − α_w0) {} {:.2f}°, the rule's slope {:.3f} "
+                        "(simulated/rule {:.2f}); the two differ by up to {:.0f}%{}</li>",
+                        to_string(p.planform), slope, intercept < 0 ? "−" : "+",
+                        std::abs(intercept), rule_slope, slope / rule_slope, 100 * worst,
+                        std::isfinite(lo)
+                            ? fmt::format(", within 10% from {:.0f} to {:.0f} kt", lo, hi)
+                            : std::string(", nowhere within 10%"));
+  }
+  page.set_html("envelope_fits", fits);
+  // The reference model's speed range, its Γ0 at both ends, and the polar's range.
+  double v_lo = NAN, v_hi = NAN, g_lo = NAN, g_hi = NAN;
+  for (std::size_t i = 0; i < ref.cases.size(); ++i) {
+    const double g = gamma0_of(ref.cases[i]);
+    if (!std::isfinite(g)) continue;
+    if (!std::isfinite(v_lo)) v_lo = r.envelope_cas[i] / u::kt, g_lo = g;
+    v_hi = r.envelope_cas[i] / u::kt, g_hi = g;
+  }
+  page.set("envelope_model", ref.model);
+  page.set("envelope_v_lo", num(v_lo, 0));
+  page.set("envelope_v_hi", num(v_hi, 0));
+  page.set("envelope_gamma0_lo", num(g_lo, 2));
+  page.set("envelope_gamma0_hi", num(g_hi, 2));
+  std::string untrimmed;
+  for (std::size_t k = 0; k < env.size(); ++k)
+    for (const EnvelopeCase& c : env[k].cases)
+      if (!c.trimmed)
+        untrimmed += fmt::format("<li>{}, {:.0f} kt: {}</li>", to_string(env[k].planform),
+                                 c.cas / u::kt, html_escape(c.message));
+  page.set_html("envelope_untrimmed", untrimmed);
+}
+
 // Sections with templates of their own, rendered in this order into the page's {{sections}}:
 // to add one, write its template (report/templates/NAME.html, installed beside index.html)
 // and a function that writes its files and gives its template's values, and list both here.
 struct ExtraSection {
   const char* template_name;
   void (*fill)(Page& page, const NoteReproduction& r);
+  bool (*applies)(const NoteReproduction& r);  // nullptr: always
 };
-constexpr std::array<ExtraSection, 1> extra_sections{
-    {{"induced-flow.html", &induced_flow_section}}};
+bool has_envelope(const NoteReproduction& r) { return !r.envelope.empty(); }
+constexpr std::array<ExtraSection, 2> extra_sections{
+    {{"induced-flow.html", &induced_flow_section, nullptr},
+     {"envelope.html", &envelope_section, &has_envelope}}};
 
 }  // namespace
 
@@ -803,6 +1049,7 @@ std::vector<fs::path> render_paper(const NoteReproduction& r, const PaperSource&
   step_size_section(page, r);
   std::string sections;
   for (const ExtraSection& s : extra_sections) {
+    if (s.applies && !s.applies(r)) continue;
     Page part(out_dir);
     s.fill(part, r);
     sections += part.render(s.template_name);
@@ -838,12 +1085,20 @@ PaperResult write_paper(const PaperOptions& o) {
     planforms.push_back(edited(s, resolve_overrides(s, o.overrides)));
   }
 
+  // Beyond the note, the envelope: the bundled controls model (elevator, propulsion) and its
+  // variants with the other planform models' wings, --set resolved against each.
+  const AirframeSpec controls_file = read_model(resolve_model("cessna150-controls"));
+  std::vector<AirframeSpec> envelope_models = {
+      edited(controls_file, resolve_overrides(controls_file, o.overrides))};
+  for (std::size_t k = 1; k < planforms.size(); ++k)
+    envelope_models.push_back(with_wing_of(envelope_models.front(), planforms[k]));
+
   ReproductionOptions ro;
   ro.altitude = o.altitude;
   ro.threads = o.threads;
   ro.cancel = o.cancel;
   ro.progress = o.progress;
-  const NoteReproduction r = reproduce_note(spec, planforms, ro);
+  const NoteReproduction r = reproduce_note(spec, planforms, ro, envelope_models);
 
   if (o.progress) o.progress("writing tables and figures");
   PaperSource ps;

@@ -93,6 +93,25 @@ NeutralDihedral neutral_dihedral(const AirframeSpec& spec, double lo, double hi,
                        lo / deg, hi / deg);
 }
 
+double spiral_at_dihedral(const AirframeSpec& spec, double dihedral, const TrimTarget& target) {
+  const Airframe af = at_dihedral(spec, dihedral, "neutral dihedral search");
+  try {
+    const SteadyTrim t = trim(af, target);
+    // The linearisation about the trim holds its controls (and throttle).
+    Environment env;
+    env.controls = t.controls;
+    return spiral_eigenvalue(find_modes(af, linearize(af, t.flight.state, env)));
+  } catch (const RuntimeFailure&) {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+}
+
+NeutralDihedral neutral_dihedral(const AirframeSpec& spec, double lo, double hi,
+                                 const TrimTarget& target) {
+  return dihedral_root([&](double g) { return spiral_at_dihedral(spec, g * deg, target); },
+                       lo / deg, hi / deg);
+}
+
 SteadyTurnDihedral steady_turn_dihedral(const AirframeSpec& spec, double altitude) {
   const auto criterion = [&](double g, bool attitude) {
     const Airframe af = at_dihedral(spec, g * deg, "steady-turn analysis");

@@ -10,9 +10,22 @@
 
 namespace airplane {
 
+std::vector<double> reproduction_envelope_cas() {
+  std::vector<double> out;
+  for (int kt = 55; kt <= 120; kt += 5) out.push_back(kt * units::kt);
+  return out;
+}
+
+std::vector<double> reproduction_polar_elevators() {
+  std::vector<double> out;
+  for (int d = -20; d <= 6; d += 2) out.push_back(d * units::deg);
+  return out;
+}
+
 NoteReproduction reproduce_note(const AirframeSpec& spec,
                                 const std::vector<AirframeSpec>& planforms,
-                                const ReproductionOptions& o) {
+                                const ReproductionOptions& o,
+                                const std::vector<AirframeSpec>& envelope_models) {
   namespace u = units;
   const auto started = std::chrono::steady_clock::now();
   const auto stage = [&](const std::string& what) {
@@ -69,6 +82,19 @@ NoteReproduction reproduce_note(const AirframeSpec& spec,
       convergence_study(r.airframe, with_sideslip(t0, so.sideslip), so.flight.duration, co);
   stage("beyond the note: induced flow (the vortex lattice)");
   r.induced = induced_flow(spec, planforms, o.altitude, o.threads);
+  if (!envelope_models.empty()) {
+    stage("beyond the note: the envelope");
+    EnvelopeOptions eo;
+    eo.cas = r.envelope_cas = reproduction_envelope_cas();
+    eo.altitude = o.altitude;
+    eo.threads = o.threads;
+    r.envelope = planform_envelopes(envelope_models, eo);
+    eo.level = true;
+    r.envelope_level = envelope(envelope_models.front(), eo);
+    r.polar_elevators = reproduction_polar_elevators();
+    r.polar = trim_speed_polar(envelope_models.front(), r.polar_elevators, o.altitude, false,
+                               o.threads);
+  }
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return r;
 }

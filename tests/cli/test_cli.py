@@ -354,6 +354,45 @@ def test_paper_writes_every_figure_and_table(tmp_path):
     assert "C_n_β" in derivatives and "0.060041" in derivatives  # AVL's, as stored
     chain = (out / "induced-chain.csv").read_text().splitlines()
     assert len(chain) == 7  # header, strip theory and five replacements
+    # Beyond the note: the whole envelope, on cessna150-controls and its planform variants.
+    assert "Beyond the note: the whole envelope" in index
+    for f in ["fig-envelope-gamma0.svg", "fig-envelope-root-locus.svg", "fig-trim-speed-polar.svg"]:
+        assert f in figures
+    env = list(csv.DictReader(io.StringIO((out / "envelope-gamma0.csv").read_text())))
+    assert [float(r["CAS, kt"]) for r in env] == list(range(55, 121, 5))
+    at83 = run_json("envelope", "--cas-kt", "85")["cases"][0]
+    row = next(r for r in env if float(r["CAS, kt"]) == 85)
+    assert float(row["rectangular: Γ0 simulated, deg"]) == pytest.approx(
+        at83["neutral_dihedral_deg"], rel=1e-9)
+    assert float(row["rectangular: Γ0 rule, deg"]) > 0
+    for planform in ["elliptic", "triangular"]:
+        assert float(row[f"{planform}: Γ0 simulated, deg"]) > 0
+
+
+def test_envelope_json_keys_and_the_table():
+    e = run_json("envelope", "--cas-kt", "70:90:10", "--elevator-deg", "-4:0:4")
+    assert e["model"] == "cessna150-controls" and e["flight"] == "glide"
+    assert [c["cas_kt"] for c in e["cases"]] == [70, 80, 90]
+    for c in e["cases"]:
+        for key in ["cas_kt", "alpha_deg", "cl", "controls_deg", "neutral_dihedral_deg",
+                    "rule_gamma0_deg", "modes"]:
+            assert key in c, key
+        assert c["trimmed"] and set(c["controls_deg"]) == {"aileron", "elevator", "rudder"}
+        assert c["throttle"] == 0  # the glide: power off
+        assert {m["name"] for m in c["modes"]} >= {"short_period", "phugoid", "spiral"}
+        assert 0 < c["neutral_dihedral_deg"] < 15 and 0 < c["rule_gamma0_deg"] < 15
+    # Slower: the elevator further trailing edge up, the rule's Gamma0 larger.
+    el = [c["controls_deg"]["elevator"] for c in e["cases"]]
+    assert el[0] < el[1] < el[2]
+    assert e["cases"][0]["rule_gamma0_deg"] > e["cases"][2]["rule_gamma0_deg"]
+    assert [p["elevator_deg"] for p in e["polar"]] == [-4, 0]
+    assert e["polar"][0]["cas_kt"] < e["polar"][1]["cas_kt"]
+    level = run_json("envelope", "--cas-kt", "90", "--level")["cases"][0]
+    assert 0 < level["throttle"] < 1 and level["gamma_deg"] == pytest.approx(0, abs=1e-6)
+    text = run("envelope", "--cas-kt", "80").stdout
+    assert "Gamma0 sim" in text and "80.0" in text
+    bad = run("envelope", "cessna150", "--cas-kt", "80", check=False)
+    assert bad.returncode == 2 and "elevator" in bad.stderr
 
 
 EXAMPLE = ROOT / "examples" / "naca-and-polar.toml"

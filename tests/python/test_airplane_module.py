@@ -276,6 +276,23 @@ def test_controls_and_thrust_are_visible():
     assert t["zero_thrust_speed_kt"] == pytest.approx(cli["zero_thrust_speed_kt"], rel=1e-12)
 
 
+def test_envelope_returns_numpy_arrays_like_the_cli():
+    m = airplane.load("cessna150-controls")
+    e = m.envelope(cas_kt=(70, 90, 10))
+    cli = cli_json("envelope", "cessna150-controls", "--cas-kt", "70:90:10")["cases"]
+    assert isinstance(e["cas_kt"], np.ndarray) and list(e["cas_kt"]) == [70, 80, 90]
+    assert e["trimmed"].dtype == bool and e["trimmed"].all()
+    for key in ["alpha_deg", "cl", "neutral_dihedral_deg", "rule_gamma0_deg"]:
+        assert isinstance(e[key], np.ndarray)
+        assert np.allclose(e[key], [c[key] for c in cli], rtol=1e-9), key
+    assert np.allclose(e["controls_deg"]["elevator"],
+                       [c["controls_deg"]["elevator"] for c in cli], rtol=1e-9)
+    spiral = e["modes"]["spiral"]
+    assert spiral.dtype == complex
+    assert np.allclose(spiral.real, [next(x["real_per_s"] for x in c["modes"]
+                                          if x["name"] == "spiral") for c in cli], rtol=1e-9)
+
+
 BARE = """
 [model]
 name = "bare"

@@ -55,6 +55,16 @@ Json to_json(const LatticeConvergence& s);
 /// gamma0_rule_model_kappa_deg, gamma0_simulated_deg and the ratios to `reference` (the
 /// first model of the study): ratio_simulated, ratio_kappa_exact, ratio_kappa_model.
 Json to_json(const PlanformResult& p, const PlanformResult& reference);
+/// One speed of the envelope (`airplane envelope --json`): cas_kt, trimmed (and message when
+/// not), alpha_deg, cl, controls_deg (name: deg), throttle (where there is propulsion),
+/// gamma_deg, neutral_dihedral_deg (null when not found, and neutral_message), rule_gamma0_deg,
+/// rule (kappa, span_ft, fin_arm_ft, alpha_w_deg, alpha_w0_deg), modes (without eigenvectors)
+/// and trim (the whole general trim's object). The numbers of a speed without a trim are null.
+Json to_json(const EnvelopeCase& c);
+/// One point of the trim speed polar: elevator_deg, trimmed (and message when not), cas_kt,
+/// tas_kt, alpha_deg, cl, gamma_deg, throttle, within_limits.
+Json to_json(const TrimSpeedPoint& p);
+
 /// The mass properties and geometry of an airframe (`airplane info`): model, file,
 /// weight_lb, mass_kg, cg_ft, inertia_slug_ft2, wing_area_ft2, span_ft, dihedral_deg,
 /// htail_area_ft2, htail_arm_ft, fin_area_ft2, fin_arm_ft (areas summed over the surfaces of

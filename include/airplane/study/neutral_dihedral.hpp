@@ -8,6 +8,7 @@
 #include <string>
 
 #include "airplane/airframe.hpp"
+#include "airplane/trim.hpp"
 
 namespace airplane {
 
@@ -29,6 +30,19 @@ double spiral_at_dihedral(const AirframeSpec& spec, double dihedral, double alti
 /// bracketed within [lo, hi] (rad) or, failing that, by widening the bracket in steps of
 /// hi - lo (at least 1 deg) up to +-60 deg, then found by Brent's method to 1e-4 deg.
 NeutralDihedral neutral_dihedral(const AirframeSpec& spec, double lo, double hi, double altitude);
+
+/// spiral_at_dihedral at a given flight condition: every trial trimmed at `target` by the
+/// general trim (trim.hpp: the elevator, and for level flight the throttle, as unknowns, so
+/// that each dihedral flies at the target's speed) and linearised with the trim's controls
+/// held; NaN when it cannot be trimmed (stall, a control at its stop, not enough power) or has
+/// no spiral mode. Throws InputError when the spec has no wing surface or the trim lacks a
+/// control it needs.
+double spiral_at_dihedral(const AirframeSpec& spec, double dihedral, const TrimTarget& target);
+
+/// neutral_dihedral at `target`: the root of spiral_at_dihedral(spec, ., target), searched as
+/// above.
+NeutralDihedral neutral_dihedral(const AirframeSpec& spec, double lo, double hi,
+                                 const TrimTarget& target);
 
 /// Where the simulated neutral dihedral departs from the rule: the root of the steady-turn
 /// spiral criterion (rule.hpp) with the model's own derivatives, once with the glide's pitch

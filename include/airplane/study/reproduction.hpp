@@ -15,6 +15,7 @@
 #include "airplane/spec.hpp"
 #include "airplane/study/cases.hpp"
 #include "airplane/study/convergence.hpp"
+#include "airplane/study/envelope.hpp"
 #include "airplane/study/induced_flow.hpp"
 #include "airplane/study/neutral_dihedral.hpp"
 #include "airplane/study/planforms.hpp"
@@ -53,6 +54,16 @@ struct NoteReproduction {
   ConvergenceStudy convergence;           ///< Table A1, from the trim of Γ = 0 plus sideslip
   /// Beyond the note: the model and the planforms with strip theory and the vortex lattice.
   InducedFlow induced;
+  /// Beyond the note: the envelope (study/envelope.hpp) of the models given for it, each
+  /// model's power-off glide at the calibrated airspeeds `envelope_cas` (the first model is the
+  /// reference: its controls and propulsion), the first's level flight at the same speeds and
+  /// its trim speed polar (glide) at the elevators `polar_elevators`. Empty when no models were
+  /// given.
+  std::vector<double> envelope_cas;     ///< m/s
+  std::vector<double> polar_elevators;  ///< rad
+  std::vector<PlanformEnvelope> envelope;
+  std::vector<EnvelopeCase> envelope_level;
+  std::vector<TrimSpeedPoint> polar;
   double seconds = 0.0;  ///< wall time of the whole computation
 
   /// The cases at Γ = 0 and 8 deg (Fig. 2 and 3).
@@ -60,12 +71,20 @@ struct NoteReproduction {
   const CaseResult& eight() const { return sweep.back(); }
 };
 
+/// The calibrated airspeeds and elevator deflections of the reproduction's envelope: 55 ...
+/// 120 kt in steps of 5 kt; -20 ... 6 deg in steps of 2 deg.
+std::vector<double> reproduction_envelope_cas();
+std::vector<double> reproduction_polar_elevators();
+
 /// Runs the note's study of `spec` (every configuration is `spec` with its wing dihedral set)
-/// and the planform study over `planforms` (the first is the reference). Throws InputError
-/// for a spec without a wing, RuntimeFailure when a configuration cannot be trimmed or flown,
+/// and the planform study over `planforms` (the first is the reference), and, beyond the note,
+/// the envelope of `envelope_models` (the first with an elevator and propulsion; none: no
+/// envelope). Throws InputError for a spec without a wing (or an envelope model without an
+/// elevator or propulsion), RuntimeFailure when a configuration cannot be trimmed or flown,
 /// or "cancelled" when *options.cancel becomes true.
 NoteReproduction reproduce_note(const AirframeSpec& spec,
                                 const std::vector<AirframeSpec>& planforms,
-                                const ReproductionOptions& options = {});
+                                const ReproductionOptions& options = {},
+                                const std::vector<AirframeSpec>& envelope_models = {});
 
 }  // namespace airplane

@@ -1,0 +1,131 @@
+// airplane envelope: the note's question across the speed range — trim at each calibrated
+// airspeed (glide or level flight), the modes about it, and the neutral dihedral at that speed
+// beside the rule of thumb; and, with --elevator-deg, the trim speed polar.
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <limits>
+
+#include "cli.hpp"
+
+namespace airplane::cli {
+namespace {
+
+namespace u = units;
+
+struct Options {
+  ModelOptions model;
+  std::string cas = "60:110:10";  // kt
+  std::string elevator;           // deg, FROM:TO:STEP (empty: no polar)
+  double altitude_ft = default_altitude_ft;
+  bool level = false;
+  int threads = 0;
+};
+
+std::string number_or_dash(double v, int decimals) {
+  return std::isfinite(v) ? fmt::format("{:.{}f}", v, decimals) : std::string("-");
+}
+
+int run(const Options& o) {
+  const LoadedModel m = load(o.model);
+  EnvelopeOptions e;
+  for (double v : parse_range(o.cas, "--cas-kt", 1000)) {
+    if (!(v > 0.0))
+      throw InputError({"--cas-kt"}, fmt::format("expected airspeeds > 0 kt, found {}", v));
+    e.cas.push_back(v * u::kt);
+  }
+  e.altitude = o.altitude_ft * u::ft;
+  e.level = o.level;
+  e.threads = o.threads;
+  const std::vector<EnvelopeCase> cases = envelope(m.spec, e);
+  std::vector<TrimSpeedPoint> polar;
+  if (!o.elevator.empty()) {
+    std::vector<double> elevators;
+    for (double d : parse_range(o.elevator, "--elevator-deg", 1000)) elevators.push_back(d * u::deg);
+    polar = trim_speed_polar(m.spec, elevators, e.altitude, o.level, o.threads);
+  }
+  if (o.model.json) {
+    Json j = {{"model", m.airframe.name},
+              {"aerodynamics", to_string(m.airframe.aerodynamics)},
+              {"altitude_ft", o.altitude_ft},
+              {"flight", o.level ? "level" : "glide"},
+              {"cases", Json::array()}};
+    for (const EnvelopeCase& c : cases) j["cases"].push_back(to_json(c));
+    if (!o.elevator.empty()) {
+      j["polar"] = Json::array();
+      for (const TrimSpeedPoint& p : polar) j["polar"].push_back(to_json(p));
+    }
+    print_json(j);
+    return 0;
+  }
+  fmt::print("{}: the envelope, {} at {:.0f} ft ({} aerodynamics)\n", m.airframe.name,
+             o.level ? "level flight" : "power-off glide", o.altitude_ft,
+             to_string(m.airframe.aerodynamics));
+  fmt::print("  {:>7} {:>8} {:>7} {:>9} {:>8} {:>8} {:>10} {:>10} {:>11} {:>11}\n", "CAS, kt",
+             "alpha", "C_L", "elevator", "throttle", "gamma", "Gamma0 sim", "Gamma0 rule",
+             "spiral, 1/s", "dutch, 1/s");
+  for (const EnvelopeCase& c : cases) {
+    if (!c.trimmed) {
+      fmt::print("  {:7.1f} no trim: {}\n", c.cas / u::kt, c.message);
+      continue;
+    }
+    const Mode* spiral = mode_named(c.modes, "spiral");
+    const Mode* dutch = mode_named(c.modes, "dutch_roll");
+    fmt::print("  {:7.1f} {:8.3f} {:7.4f} {:9.3f} {:>8} {:8.3f} {:>10} {:11.3f} {:>11} {:>11}\n",
+               c.cas / u::kt, c.trim.flight.alpha / u::deg, c.trim.flight.cl,
+               elevator_of(c.trim) / u::deg,
+               c.trim.has_propulsion ? fmt::format("{:.3f}", c.trim.throttle) : std::string("-"),
+               c.trim.flight.gamma / u::deg,
+               number_or_dash(c.neutral.found ? c.neutral.dihedral / u::deg : std::numeric_limits<double>::quiet_NaN(), 3),
+               c.rule.gamma0 / u::deg,
+               number_or_dash(spiral ? spiral->eigenvalue.real() : std::numeric_limits<double>::quiet_NaN(), 5),
+               number_or_dash(dutch ? dutch->eigenvalue.real() : std::numeric_limits<double>::quiet_NaN(), 5));
+  }
+  fmt::print("  (degrees; Gamma0 sim: the dihedral at which the spiral eigenvalue crosses zero, "
+             "each dihedral trimmed at that speed; rule: kappa (b/l_f)(alpha_w - alpha_w0))\n");
+  if (!polar.empty()) {
+    fmt::print("\ntrim speed polar\n  {:>12} {:>8} {:>8} {:>8} {:>8}\n", "elevator, deg",
+               "CAS, kt", "alpha", "C_L", "throttle");
+    for (const TrimSpeedPoint& p : polar) {
+      if (!p.trimmed) {
+        fmt::print("  {:12.2f} no trim: {}\n", p.elevator / u::deg, p.message);
+        continue;
+      }
+      fmt::print("  {:12.2f} {:8.2f} {:8.3f} {:8.4f} {:8.3f}{}\n", p.elevator / u::deg,
+                 p.trim.flight.cas / u::kt, p.trim.flight.alpha / u::deg, p.trim.flight.cl,
+                 p.trim.throttle, p.trim.within_limits ? "" : "  (beyond a limit)");
+    }
+  }
+  return 0;
+}
+
+}  // namespace
+
+void add_envelope(CLI::App& app, Registry& r) {
+  auto o = std::make_shared<Options>();
+  o->model.model = "cessna150-controls";
+  CLI::App* cmd = app.add_subcommand(
+      "envelope",
+      "trim at each airspeed (elevator, and throttle with --level, as unknowns): the modes "
+      "(a root locus against speed) and the neutral dihedral at that speed beside the rule "
+      "of thumb; --elevator-deg adds the trim speed polar");
+  add_model_options(cmd, o->model, false);
+  cmd->get_option("model")->description(
+      "model file, or the name of a bundled model (default: cessna150-controls; it needs an "
+      "elevator)");
+  cmd->add_option("--cas-kt", o->cas, "calibrated airspeeds FROM:TO:STEP, kt (default 60:110:10)")
+      ->type_name("FROM:TO:STEP");
+  cmd->add_flag("--level", o->level,
+                "level flight, the throttle an unknown (the model needs propulsion); default: "
+                "the power-off glide");
+  cmd->add_option("--elevator-deg", o->elevator,
+                  "also the trim speed polar: the trim at each elevator deflection FROM:TO:STEP, "
+                  "deg (negative: trailing edge up)")
+      ->type_name("FROM:TO:STEP");
+  add_altitude_option(cmd, o->altitude_ft);
+  add_threads_option(cmd, o->threads);
+  r.add(cmd, [o] { return run(*o); });
+}
+
+}  // namespace airplane::cli
