@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "airplane/sections.hpp"
+#include "airplane/units.hpp"
 #include "panel_arrays.hpp"
 
 namespace airplane {
@@ -290,6 +291,43 @@ std::vector<StripFlap> strip_flaps(const SurfaceSpec& s, const std::vector<Contr
     flap.hinge_axis = flap.hinge_axis.stableNormalized();
     out.push_back(flap);
   }
+  return out;
+}
+
+// The travel of each control (indexed like `names`), from its declarations: every declaration
+// may give min_deg and max_deg; those that do must agree, and min <= max.
+std::vector<ControlLimits> control_limits(const AirframeSpec& spec,
+                                          const std::vector<std::string>& names) {
+  std::vector<ControlLimits> out(names.size());
+  std::vector<const ControlSpec*> first(names.size(), nullptr);
+  for (const SurfaceSpec& s : spec.surfaces)
+    for (const SectionSpec& sec : s.sections)
+      for (const ControlSpec& c : sec.controls) {
+        const auto it = std::find(names.begin(), names.end(), c.name);
+        if (it == names.end() || (!c.min && !c.max)) continue;
+        const auto k = static_cast<std::size_t>(it - names.begin());
+        if (c.min && c.max && *c.min > *c.max)
+          throw InputError(best(c.where, s.where),
+                           fmt::format("surface '{}': control '{}': min_deg, max_deg: expected "
+                                       "min_deg <= max_deg, found {:g} > {:g}",
+                                       s.name, c.name, *c.min / units::deg, *c.max / units::deg));
+        if (!first[k]) {
+          first[k] = &c;
+          out[k] = {c.min, c.max};
+          continue;
+        }
+        if (c.min != first[k]->min || c.max != first[k]->max) {
+          const auto show = [](const std::optional<double>& v) {
+            return v ? fmt::format("{:g}", *v / units::deg) : std::string("none");
+          };
+          throw InputError(
+              best(c.where, s.where),
+              fmt::format("surface '{}': control '{}': min_deg, max_deg: expected the limits "
+                          "of its other declaration ({} and {} at {}), found {} and {}",
+                          s.name, c.name, show(first[k]->min), show(first[k]->max),
+                          first[k]->where.str(), show(c.min), show(c.max)));
+        }
+      }
   return out;
 }
 
@@ -690,6 +728,7 @@ Airframe compile(const AirframeSpec& spec, SimdVariant simd) {
                                              max_controls, af.controls.size()));
   std::stable_sort(af.control_panels.begin(), af.control_panels.end(),
                    [](const ControlPanel& a, const ControlPanel& b) { return a.index < b.index; });
+  af.control_limits = control_limits(spec, af.controls);
 
   // A model that may lack masses (an AVL geometry without its mass file) gets a nominal one,
   // so that its geometry can be shown; flights refuse it (Airframe::no_mass).

@@ -71,6 +71,10 @@ const char* to_string(SpecField f) {
       return "hinge_xc";
     case SpecField::mirror_sign:
       return "mirror_sign";
+    case SpecField::control_min:
+      return "min";
+    case SpecField::control_max:
+      return "max";
     case SpecField::station:
       return "station";
     case SpecField::chord_fraction:

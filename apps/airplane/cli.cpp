@@ -118,6 +118,73 @@ void add_altitude_option(CLI::App* cmd, double& altitude_ft) {
       ->check(number_in(-16404.0, 262467.0, "ft"));
 }
 
+void add_trim_options(CLI::App* cmd, TrimOptions& o) {
+  CLI::Option* cas = cmd->add_option("--cas-kt", o.cas_kt,
+                                     "trim at this calibrated airspeed, kt, with the elevator "
+                                     "(and in a turn the aileron and rudder) as unknowns")
+                         ->check(number_above(0.0, true, "kt"));
+  CLI::Option* alpha =
+      cmd->add_option("--alpha-deg", o.alpha_deg, "trim at this body angle of attack, deg")
+          ->check(number_in(-89.0, 89.0, "deg"));
+  CLI::Option* cl = cmd->add_option("--cl", o.cl, "trim at this airframe lift coefficient")
+                        ->check(number_above(0.0, true));
+  cas->excludes(alpha)->excludes(cl);
+  alpha->excludes(cl);
+  cmd->add_flag("--level", o.level,
+                "level flight (flight path 0, throttle an unknown; needs propulsion) instead of "
+                "the power-off glide");
+  CLI::Option* bank = cmd->add_option("--turn-bank-deg", o.bank_deg,
+                                      "a steady coordinated turn (zero sideslip) at this bank "
+                                      "angle about the flight path, deg, positive to the right")
+                          ->check(number_in(-89.0, 89.0, "deg"));
+  CLI::Option* rate = cmd->add_option("--turn-rate-deg-s", o.rate_deg_s,
+                                      "a steady coordinated turn at this rate of turn, deg/s, "
+                                      "positive to the right")
+                          ->check(number_in(-180.0, 180.0, "deg/s"));
+  bank->excludes(rate);
+  cmd->add_flag("--ignore-limits", o.ignore_limits,
+                "report a trim that needs a control beyond its limits (within_limits false) "
+                "instead of failing");
+}
+
+std::optional<TrimTarget> trim_target(const TrimOptions& o, double altitude_ft) {
+  const bool speed = o.cas_kt || o.alpha_deg || o.cl;
+  if (!speed) {
+    const char* extra = o.level           ? "--level"
+                        : o.bank_deg      ? "--turn-bank-deg"
+                        : o.rate_deg_s    ? "--turn-rate-deg-s"
+                        : o.ignore_limits ? "--ignore-limits"
+                                          : nullptr;
+    if (extra)
+      throw InputError(fmt::format(
+          "{}: expected it with the trim's speed, --cas-kt, --alpha-deg or --cl, found none",
+          extra));
+    return std::nullopt;
+  }
+  TrimTarget t;
+  t.altitude = altitude_ft * units::ft;
+  if (o.cas_kt) {
+    t.speed = TrimTarget::Speed::cas;
+    t.value = *o.cas_kt * units::kt;
+  } else if (o.alpha_deg) {
+    t.speed = TrimTarget::Speed::alpha;
+    t.value = *o.alpha_deg * units::deg;
+  } else {
+    t.speed = TrimTarget::Speed::cl;
+    t.value = *o.cl;
+  }
+  t.level = o.level;
+  if (o.bank_deg) {
+    t.turn = TrimTarget::Turn::bank;
+    t.turn_value = *o.bank_deg * units::deg;
+  } else if (o.rate_deg_s) {
+    t.turn = TrimTarget::Turn::rate;
+    t.turn_value = *o.rate_deg_s * units::deg;
+  }
+  t.enforce_limits = !o.ignore_limits;
+  return t;
+}
+
 void add_threads_option(CLI::App* cmd, int& threads) {
   cmd->add_option("--threads", threads, "worker threads, 0 for all cores (default: all cores)")
       ->check(whole_number_in(0, 1024));

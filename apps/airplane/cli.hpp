@@ -42,6 +42,21 @@ std::string altitude_help();
 /// Adds --altitude-ft to a subcommand.
 void add_altitude_option(CLI::App* cmd, double& altitude_ft);
 
+/// The general trim's options, shared by `trim` and `modes` (docs/equations.md, "General
+/// trim"): one of --cas-kt, --alpha-deg, --cl; --level; one of --turn-bank-deg,
+/// --turn-rate-deg-s; --ignore-limits.
+struct TrimOptions {
+  std::optional<double> cas_kt, alpha_deg, cl, bank_deg, rate_deg_s;
+  bool level = false;
+  bool ignore_limits = false;
+};
+/// Adds the general trim's options to a subcommand.
+void add_trim_options(CLI::App* cmd, TrimOptions& o);
+/// The general trim's target of the options at `altitude_ft`; nullopt when none is given (the
+/// power-off glide without controls, trim(airframe, altitude)). Throws InputError when
+/// --level, a turn or --ignore-limits is given without a speed (--cas-kt, --alpha-deg or --cl).
+std::optional<TrimTarget> trim_target(const TrimOptions& o, double altitude_ft);
+
 /// Adds --threads N (0 ... 1024; 0, the default, uses all cores) to a subcommand.
 void add_threads_option(CLI::App* cmd, int& threads);
 

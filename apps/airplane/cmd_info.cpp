@@ -112,10 +112,18 @@ int run(const ModelOptions& o) {
       return lo == hi ? fmt::format("{:.3g}", lo) : fmt::format("{:.3g}...{:.3g}", lo, hi);
     };
     const double tau_a = flap_effectiveness(xc_lo), tau_b = flap_effectiveness(xc_hi);
-    fmt::print("  {:<17} {} on {} ({} panels), hinge x/c {}, gain {}, mirror sign {:+g}, tau {}\n",
-               c == 0 ? "controls" : "", af.controls[c], surface, panels, range(xc_lo, xc_hi),
-               range(gain_lo, gain_hi), mirror,
-               range(std::min(tau_a, tau_b), std::max(tau_a, tau_b)));
+    const ControlLimits limits =
+        c < af.control_limits.size() ? af.control_limits[c] : ControlLimits{};
+    const auto end = [](const std::optional<double>& v) {
+      return v ? fmt::format("{:g}", *v / u::deg) : std::string("unlimited");
+    };
+    fmt::print(
+        "  {:<17} {} on {} ({} panels), hinge x/c {}, gain {}, mirror sign {:+g}, tau {}, "
+        "travel {}\n",
+        c == 0 ? "controls" : "", af.controls[c], surface, panels, range(xc_lo, xc_hi),
+        range(gain_lo, gain_hi), mirror, range(std::min(tau_a, tau_b), std::max(tau_a, tau_b)),
+        limits.min || limits.max ? fmt::format("{} ... {} deg", end(limits.min), end(limits.max))
+                                 : std::string("not limited"));
   }
   return 0;
 }

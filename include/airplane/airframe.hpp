@@ -110,6 +110,9 @@ struct Airframe {
   /// The control surfaces' names (declared on sections), in the order of first declaration;
   /// Controls are indexed alike (at most max_controls).
   std::vector<std::string> controls;
+  /// The travel of each control, indexed like `controls` (from any of its declarations; all
+  /// that give limits give the same ones).
+  std::vector<ControlLimits> control_limits;
   /// Every panel a control covers (both copies of an opposed pair), in the order of panels.
   std::vector<ControlPanel> control_panels;
   /// Every lattice strip a control covers, in the order of strips (vortex-lattice only).

@@ -5,6 +5,7 @@
 /// "Control surfaces").
 
 #include <array>
+#include <optional>
 #include <string_view>
 #include <utility>
 #include <vector>
@@ -24,6 +25,14 @@ struct Controls {
   std::array<double, max_controls> deflection{};  ///< rad, per control
   double& operator[](int i) { return deflection[static_cast<std::size_t>(i)]; }
   double operator[](int i) const { return deflection[static_cast<std::size_t>(i)]; }
+};
+
+/// The travel of a control, rad, as its model declares it (`min_deg`, `max_deg` of a control
+/// declaration); an end not declared is unlimited (docs/model-format.md).
+struct ControlLimits {
+  std::optional<double> min, max;  ///< rad
+  /// Whether `value` (rad) lies within the declared ends (inclusive).
+  bool within(double value) const { return (!min || value >= *min) && (!max || value <= *max); }
 };
 
 /// Whether any of the first `count` controls is deflected (not exactly zero).

@@ -72,6 +72,9 @@ struct ControlSpec {
   Vec3 hinge_axis = Vec3::Zero();  ///< datum axes; zero: along the hinge line (AVL's 0 0 0)
   /// Deflection sign on the mirrored half (AVL SgnDup): +1 elevator, -1 aileron.
   double mirror_sign = 1.0;
+  /// The control's travel, rad (`min_deg`, `max_deg`): the least and the greatest value of the
+  /// control (not of each flap: the gain and the mirror sign apply on top). Unset: unlimited.
+  std::optional<double> min, max;
   SourceLocation where;
 };
 

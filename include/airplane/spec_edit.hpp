@@ -55,6 +55,8 @@ enum class SpecField {
   gain,
   hinge_xc,
   mirror_sign,
+  control_min,
+  control_max,
   station,
   chord_fraction
 };

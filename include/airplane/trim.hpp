@@ -11,6 +11,17 @@
 ///   2. gamma: the aerodynamic force must balance the weight, so it points straight up:
 ///      tan gamma = -D / L;
 ///   3. airspeed: q S_ref |C_F| = W.
+///
+/// The general trim (TrimTarget, SteadyTrim) finds any steady flight of an airframe with
+/// controls: straight or in a steady coordinated turn, gliding or level, at a given airspeed,
+/// angle of attack or lift coefficient, by Newton's method on the full nonlinear equations of
+/// motion with the controls named `elevator`, `aileron` and `rudder` (and the throttle) as
+/// unknowns (docs/equations.md, "Trim", "General trim").
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "airplane/airframe.hpp"
 #include "airplane/dynamics.hpp"
@@ -48,6 +59,98 @@ TrimResult trim(const Airframe& airframe, double altitude_m, const Environment& 
 /// positive: air from the right, v > 0) at the same airspeed and angle of attack; the
 /// attitude is unchanged. The note starts its flights with beta = 1 deg.
 State with_sideslip(const TrimResult& trim, double beta);
+
+/// What a general trim holds fixed: one of airspeed, angle of attack or lift coefficient; the
+/// altitude; glide or level flight; straight flight or a steady coordinated turn.
+struct TrimTarget {
+  /// Which of the three the trim is given.
+  enum class Speed {
+    cas,    ///< calibrated airspeed, m/s (> 0)
+    alpha,  ///< body angle of attack, rad
+    cl,     ///< airframe lift coefficient on the reference area (> 0)
+  };
+  Speed speed = Speed::cas;
+  double value = 0.0;     ///< m/s, rad or dimensionless, by `speed`
+  double altitude = 0.0;  ///< m, geometric
+  /// Level flight: flight-path angle 0, the throttle an unknown (the airframe needs
+  /// propulsion). Otherwise a power-off glide: throttle 0, the flight-path angle an unknown.
+  bool level = false;
+  /// Straight flight, or a steady coordinated turn given by its bank angle or its turn rate.
+  enum class Turn { none, bank, rate };
+  Turn turn = Turn::none;
+  /// Turn::bank: the bank angle mu of the wings about the flight path (wind axes), rad, in
+  /// (-90, 90) deg, positive right wing down (a turn to the right). Turn::rate: the rate of
+  /// turn about the earth vertical, rad/s, positive to the right (heading increasing).
+  double turn_value = 0.0;
+  /// When true (the default), a trim that needs a control beyond its limits (or a throttle
+  /// outside 0 ... 1) throws RuntimeFailure saying which and what it needed; when false, it
+  /// is returned with within_limits false.
+  bool enforce_limits = true;
+};
+
+/// One control of a general trim: its value and its limits.
+struct TrimControl {
+  std::string name;
+  int index = -1;                  ///< into Airframe::controls
+  double value = 0.0;              ///< rad
+  std::optional<double> min, max;  ///< rad, when declared (Airframe::control_limits)
+  bool unknown = false;            ///< solved for by the trim (else held at zero)
+  bool within_limits = true;
+};
+
+/// The general trim's result: today's keys (`flight`, with the meaning they have for the
+/// glide), the controls and the throttle that hold the flight, the turn, and how well the
+/// equations balance.
+struct SteadyTrim {
+  /// altitude, alpha, gamma, theta (here the pitch attitude, Euler theta), tas, cas, eas, q, cl,
+  /// cd (the aerodynamic force in wind axes over q S_ref), cm_alpha, cl_alpha and static_margin
+  /// (about the trim, controls and rates held), residual (max norm of `residuals`) and the
+  /// trimmed state (heading north, at `altitude`).
+  TrimResult flight;
+  /// The deflections that hold the trim, rad (indexed like Airframe::controls): pass them in
+  /// Environment::controls to fly or linearise about the trim.
+  Controls controls;
+  std::vector<TrimControl> control_values;  ///< every control of the airframe, in its order
+  bool has_propulsion = false;  ///< whether the airframe has thrust (throttle is meaningful)
+  double throttle = 0.0;        ///< 0 ... 1; 0 in a glide
+  double load_factor = 1.0;     ///< n = L / W: lift (the non-gravitational force normal to
+                                ///< the velocity in the plane of symmetry, -Z_w) over weight
+  double bank = 0.0;            ///< mu, bank about the flight path (wind axes), rad
+  double roll = 0.0;            ///< phi, the Euler roll angle of the attitude, rad
+  double turn_rate = 0.0;       ///< about the earth vertical, rad/s (positive: to the right)
+  double sideslip = 0.0;        ///< beta, rad (0: the coordination condition)
+  double side_force = 0.0;      ///< Y_w / W: the side force in wind axes over the weight
+  /// The unknowns solved for, as (name, SI value): e.g. alpha_rad, gamma_rad, elevator_rad.
+  std::vector<std::pair<std::string, double>> unknowns;
+  /// The equations, as (name, value), each dimensionless: du/dt, dv/dt, dw/dt over g
+  /// ("u_dot_g", ...), I domega/dt over W c_ref ("l_wc", "m_wc", "n_wc"), and for a C_L
+  /// target "cl_error". All six dynamics rows are reported, also those a straight trim does
+  /// not solve (they vanish by symmetry).
+  std::vector<std::pair<std::string, double>> residuals;
+  bool within_limits = true;  ///< every control within its limits and the throttle in 0 ... 1
+  int iterations = 0;         ///< Newton iterations
+};
+
+/// The general trim of `airframe` at `target` in `env` (its gravity; its density when set,
+/// else the standard atmosphere's at the altitude; env.controls are ignored: the trim sets
+/// them). Unknowns (docs/equations.md, "General trim"): alpha (or the airspeed, or both for a
+/// C_L target), the elevator, the flight-path angle (glide) or the throttle (level), and in a
+/// turn the aileron, the rudder and the turn rate (bank given) or the bank (rate given), with
+/// zero sideslip as the coordination condition. Newton's method with a central-difference
+/// Jacobian drives the body-axis accelerations dv/dt, domega/dt to zero.
+///
+/// Throws InputError when the airframe lacks a control the trim needs (naming what is
+/// missing and the airframe's controls), or has no propulsion for level flight, or the
+/// target is out of range (CAS or C_L not > 0, |bank| >= 90 deg); RuntimeFailure, saying
+/// why, when no trim exists: stall (a C_L beyond the airframe's maximum, or an angle of
+/// attack past the lift curve's peak), a control beyond its stop (with the value it needed;
+/// unless target.enforce_limits is false), not enough power (throttle > 1), or Newton's
+/// method not converging (with the residual).
+SteadyTrim trim(const Airframe& airframe, const TrimTarget& target, const Environment& env = {});
+
+/// The convergence tolerance of the general trim: the largest residual (dimensionless) it
+/// accepts.
+inline constexpr double trim_tolerance = 1e-10;
 
 /// Pitching moment coefficient about the CG, on the reference area and chord, at angle of
 /// attack alpha (rad) with no sideslip and no rotation.

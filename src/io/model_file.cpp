@@ -17,6 +17,7 @@
 #include "airplane/io/text_file.hpp"
 #include "airplane/mass.hpp"
 #include "airplane/sections.hpp"
+#include "airplane/units.hpp"
 #include "model_keys.hpp"
 #include "toml_fields.hpp"
 
@@ -177,6 +178,11 @@ ControlSpec read_control(const toml::table& t, const std::string& file, const st
   c.hinge_xc = f.optional_number("hinge_xc", check(control, "hinge_xc")).value_or(0.75);
   c.mirror_sign = f.optional_number("mirror_sign", check(control, "mirror_sign")).value_or(1.0);
   c.hinge_axis = f.optional_plain_vector("hinge_axis").value_or(Vec3::Zero());
+  c.min = f.optional_quantity("min", Dimension::angle, check(control, "min"));
+  c.max = f.optional_quantity("max", Dimension::angle, check(control, "max"));
+  if (c.min && c.max && *c.min > *c.max)
+    f.fail(fmt::format("min_deg, max_deg: expected min_deg <= max_deg, found {:g} > {:g}",
+                       *c.min / units::deg, *c.max / units::deg));
   f.finish();
   return c;
 }

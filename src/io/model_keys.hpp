@@ -104,6 +104,9 @@ inline const std::vector<NumberKey>& number_keys() {
        {-1.0, 1.0, false, "from -1 to 1"},
        SpecField::hinge_xc},
       {control, "mirror_sign", number, Dimension::length, any, SpecField::mirror_sign},
+      // The control's travel (ControlSpec::min, max), within +-180 deg.
+      {control, "min", quantity, Dimension::angle, within_deg(180), SpecField::control_min},
+      {control, "max", quantity, Dimension::angle, within_deg(180), SpecField::control_max},
       {surface_mass, "mass", quantity, Dimension::mass, positive(), SpecField::mass},
       {surface_mass, "station", quantity, Dimension::length, non_negative(), SpecField::station},
       {surface_mass,

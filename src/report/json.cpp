@@ -138,6 +138,34 @@ Json to_json(const TrimResult& t) {
           {"residual", t.residual}};
 }
 
+Json to_json(const SteadyTrim& t) {
+  Json j = to_json(t.flight);
+  Json controls = Json::object(), limits = Json::object();
+  for (const TrimControl& c : t.control_values) {
+    controls[c.name] = c.value / u::deg;
+    limits[c.name] = {{"min", c.min ? Json(*c.min / u::deg) : Json(nullptr)},
+                      {"max", c.max ? Json(*c.max / u::deg) : Json(nullptr)},
+                      {"within", c.within_limits}};
+  }
+  j["controls_deg"] = std::move(controls);
+  j["control_limits_deg"] = std::move(limits);
+  if (t.has_propulsion) j["throttle"] = t.throttle;
+  j["load_factor"] = t.load_factor;
+  j["bank_deg"] = t.bank / u::deg;
+  j["roll_deg"] = t.roll / u::deg;
+  j["turn_rate_deg_s"] = t.turn_rate / u::deg;
+  j["sideslip_deg"] = t.sideslip / u::deg;
+  j["side_force_per_weight"] = t.side_force;
+  Json unknowns = Json::object(), residuals = Json::object();
+  for (const auto& [name, value] : t.unknowns) unknowns[name] = value;
+  for (const auto& [name, value] : t.residuals) residuals[name] = value;
+  j["unknowns"] = std::move(unknowns);
+  j["residuals"] = std::move(residuals);
+  j["within_limits"] = t.within_limits;
+  j["iterations"] = t.iterations;
+  return j;
+}
+
 Json to_json(const Mode& m, bool eigenvector) {
   Json j = {{"name", m.name},
             {"real_per_s", m.eigenvalue.real()},
@@ -336,7 +364,13 @@ Json info_json(const Airframe& af) {
              {"hinge_xc", p.hinge_xc},
              {"sign", p.sign},
              {"hinge_axis", to_json(p.hinge_axis_b)}});
-    controls.push_back({{"name", af.controls[c]}, {"panels", panels}});
+    Json control = {{"name", af.controls[c]}};
+    const ControlLimits limits =
+        c < af.control_limits.size() ? af.control_limits[c] : ControlLimits{};
+    control["min_deg"] = limits.min ? Json(*limits.min / u::deg) : Json(nullptr);
+    control["max_deg"] = limits.max ? Json(*limits.max / u::deg) : Json(nullptr);
+    control["panels"] = std::move(panels);
+    controls.push_back(std::move(control));
   }
   Json info = {{"model", af.name},
                {"file", af.source},

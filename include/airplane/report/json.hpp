@@ -28,6 +28,14 @@ Json to_json(const Mat3& m);
 /// altitude_ft, alpha_deg, gamma_deg, theta_deg, cas_kt, tas_kt, eas_kt, q_lbf_ft2, cl, cd,
 /// lift_to_drag, cm_alpha_per_rad, static_margin, residual.
 Json to_json(const TrimResult& t);
+
+/// The general trim (`airplane trim --cas-kt ... --json`): the keys of the glide's trim, then
+/// controls_deg (name: deg, every control of the airframe), control_limits_deg (name: {min,
+/// max: deg or null, within}), throttle (only where there is propulsion), load_factor,
+/// bank_deg, roll_deg, turn_rate_deg_s, sideslip_deg, side_force_per_weight, unknowns (name:
+/// SI value, the names carrying their units), residuals (name: value), within_limits,
+/// iterations.
+Json to_json(const SteadyTrim& t);
 /// name, real_per_s, imag_rad_s, natural_frequency_rad_s, damping_ratio, period_s,
 /// time_to_half_s, time_to_double_s, oscillatory, stable, lateral_share, and the eigenvector
 /// as {state: [re, im]} when `eigenvector`.
