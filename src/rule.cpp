@@ -18,10 +18,15 @@ namespace {
 // aerodynamics: the strip theory's panel loads summed, or the vortex lattice's loads of those
 // surfaces (which feel every other surface's vortices).
 Wrench role_wrench(const Airframe& af, const Vec3& v, const Vec3& omega, double rho,
-                   std::optional<SurfaceRole> role) {
+                   std::optional<SurfaceRole> role, const Controls& controls) {
   Wrench w;
+  const bool deflected = any_deflected(controls, af.controls.size());
   if (af.aerodynamics == AeroModel::vortex_lattice && af.lattice) {
-    const LatticeSolution s = lattice_solution(*af.lattice, af.airfoils, v, omega, rho);
+    // The flaps' effect on the strips, only when deflected (none: as without controls).
+    const std::vector<FlapEffect> flaps =
+        deflected ? strip_flaps(af, controls) : std::vector<FlapEffect>{};
+    const LatticeSolution s = lattice_solution(*af.lattice, af.airfoils, v, omega, rho,
+                                               deflected ? flaps.data() : nullptr);
     for (std::size_t k = 0; k < af.surfaces.size(); ++k)
       if (!role || af.surfaces[k].role == *role) {
         w.F_b += s.surface_F_b[k];
@@ -29,12 +34,15 @@ Wrench role_wrench(const Airframe& af, const Vec3& v, const Vec3& omega, double 
       }
     return w;
   }
-  for (const Panel& p : af.panels)
+  for (std::size_t i = 0; i < af.panels.size(); ++i) {
+    const Panel& p = af.panels[i];
     if (!role || af.surfaces[static_cast<std::size_t>(p.surface)].role == *role) {
-      const PanelLoad l = panel_load(af, p, v, omega, rho);
+      const PanelLoad l =
+          panel_load(af, p, v, omega, rho, deflected ? panel_flap(af, i, controls) : FlapEffect{});
       w.F_b += l.F_b;
       w.M_b += l.M_b;
     }
+  }
   return w;
 }
 
@@ -105,13 +113,14 @@ ModelRule model_rule(const Airframe& af, const TrimResult& trim) {
 }
 
 LateralDerivatives lateral_derivatives(const Airframe& af, const TrimResult& trim,
-                                       std::optional<SurfaceRole> role) {
+                                       std::optional<SurfaceRole> role,
+                                       const Controls& controls) {
   const double rho = standard_density(trim.altitude), V = trim.tas, h = 1e-6;
   // Moment of the selected panels at sideslip beta and body rates omega.
   const auto moment = [&](double beta, const Vec3& omega) {
     const Vec3 v = V * Vec3(std::cos(trim.alpha) * std::cos(beta), std::sin(beta),
                             std::sin(trim.alpha) * std::cos(beta));
-    return role_wrench(af, v, omega, rho, role).M_b;
+    return role_wrench(af, v, omega, rho, role, controls).M_b;
   };
   const Vec3 db = (moment(h, Vec3::Zero()) - moment(-h, Vec3::Zero())) / (2 * h);
   const Vec3 dp = (moment(0, Vec3(h, 0, 0)) - moment(0, Vec3(-h, 0, 0))) / (2 * h);
@@ -125,7 +134,7 @@ NoteDerivatives note_derivatives(const Airframe& af, const TrimResult& trim) {
   // Lift of the wing panels (perpendicular to the flow, in the plane of symmetry) over q S.
   const auto wing_cl = [&](double alpha) {
     const Vec3 v = V * Vec3(std::cos(alpha), 0.0, std::sin(alpha));
-    const Vec3 F = role_wrench(af, v, Vec3::Zero(), rho, SurfaceRole::wing).F_b;
+    const Vec3 F = role_wrench(af, v, Vec3::Zero(), rho, SurfaceRole::wing, {}).F_b;
     const double lift = F.x() * std::sin(alpha) - F.z() * std::cos(alpha);
     return lift / (0.5 * rho * V * V * S);
   };

@@ -252,6 +252,7 @@ struct Problem {
     if (elevator >= 0) c[elevator] = p[p_elevator];
     if (aileron >= 0) c[aileron] = p[p_aileron];
     if (rudder >= 0) c[rudder] = p[p_rudder];
+    c.throttle = p[p_throttle];
     return c;
   }
 
@@ -427,7 +428,7 @@ std::string controls_list(const Airframe& af) {
 }
 
 // Whether the airframe has propulsion (thrust items): level flight needs it.
-bool has_thrust(const Airframe&) { return false; }
+bool has_thrust(const Airframe& af) { return has_propulsion(af); }
 
 std::string describe(const TrimTarget& t) {
   std::string s;

@@ -52,8 +52,10 @@ struct LateralDerivatives {
   double N_beta, N_p, N_r;
 };
 /// All panels, or only those of surfaces with role `role` when given.
+/// With `controls` deflected (those of a general trim, trim.hpp; none by default).
 LateralDerivatives lateral_derivatives(const Airframe& airframe, const TrimResult& trim,
-                                       std::optional<SurfaceRole> role = std::nullopt);
+                                       std::optional<SurfaceRole> role = std::nullopt,
+                                       const Controls& controls = {});
 
 /// The note's estimates of the same derivatives, from the model's wing lift coefficient C_Lw
 /// and slope C_Lw_alpha at the trim (lift of the role-"wing" panels over q S_ref):

@@ -323,6 +323,12 @@ Json to_json(const EnvelopeCase& c) {
   j["gamma_deg"] = c.trimmed ? f.gamma / u::deg : nan;
   j["neutral_dihedral_deg"] = c.trimmed && c.neutral.found ? c.neutral.dihedral / u::deg : nan;
   if (c.trimmed && !c.neutral.found) j["neutral_message"] = c.neutral.message;
+  const auto root = [&](const NeutralDihedral& n) {
+    return c.trimmed && n.found ? n.dihedral / u::deg : nan;
+  };
+  j["steady_turn_dihedral_deg"] = root(c.turn.with_attitude);
+  j["steady_turn_level_path_dihedral_deg"] = root(c.turn.level);
+  j["theta_deg"] = c.trimmed ? f.theta / u::deg : nan;
   j["rule_gamma0_deg"] = c.trimmed ? c.rule.gamma0 / u::deg : nan;
   j["rule"] = {{"kappa", c.trimmed ? c.rule.kappa : nan},
                {"span_ft", c.trimmed ? c.rule.span / u::ft : nan},

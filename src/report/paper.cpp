@@ -834,6 +834,31 @@ void envelope_section(Page& page, const NoteReproduction& r) {
   }
   page.table(lv, 4);
 
+  // Why: the steady-turn criterion's roots with the trim's attitude and body-level (theta = 0),
+  // in the glide and in level flight.
+  Table wy{"envelope-attitude",
+           "Why Γ0 departs from the rule: the steady-turn criterion's root with the glide's pitch "
+           "attitude θ and with the same derivatives on a level path (θ = α), beside level "
+           "flight, " + ref.model,
+           {"CAS, kt", "C_L", "γ glide, deg", "Γ0 glide, deg", "Γ0 glide, steady turn, deg",
+            "Γ0 glide's derivatives on a level path (θ = α), deg", "Γ0 level flight, deg",
+            "Γ0 rule, deg"},
+           {}};
+  const auto root_of = [](const EnvelopeCase& c, const NeutralDihedral& n) {
+    return c.trimmed && n.found ? n.dihedral / u::deg : NAN;
+  };
+  for (std::size_t i = 0; i < ref.cases.size(); ++i) {
+    const EnvelopeCase& g = ref.cases[i];
+    const bool has_level = i < r.envelope_level.size();
+    const EnvelopeCase& l = has_level ? r.envelope_level[i] : g;
+    wy.rows.push_back({r.envelope_cas[i] / u::kt, g.trimmed ? g.trim.flight.cl : NAN,
+                       g.trimmed ? g.trim.flight.gamma / u::deg : NAN, gamma0_of(g),
+                       root_of(g, g.turn.with_attitude), root_of(g, g.turn.level),
+                       has_level ? gamma0_of(l) : NAN,
+                       g.trimmed ? ref.gamma0_rule_exact[i] / u::deg : NAN});
+  }
+  page.table(wy, 4);
+
   // The figure the note never drew: Γ0 against α_w - α_w0, simulation and the rule's lines.
   PlotSpec f;
   f.title = "Neutral dihedral against the wing's angle of attack, 55 … 120 kt";
@@ -1017,6 +1042,7 @@ void envelope_section(Page& page, const NoteReproduction& r) {
         untrimmed += fmt::format("<li>{}, {:.0f} kt: {}</li>", to_string(env[k].planform),
                                  c.cas / u::kt, html_escape(c.message));
   page.set_html("envelope_untrimmed", untrimmed);
+  page.set_html("envelope_why", "");
 }
 
 // Sections with templates of their own, rendered in this order into the page's {{sections}}:

@@ -60,6 +60,7 @@ std::vector<EnvelopeCase> envelope(const AirframeSpec& spec, const EnvelopeOptio
     c.modes = find_modes(af, linearize(af, c.trim.flight.state, env));
     // The neutral dihedral at this speed, and the rule with this speed's wing angle of attack.
     c.neutral = neutral_dihedral(spec, o.neutral_lo, o.neutral_hi, target);
+    c.turn = steady_turn_dihedral(spec, target, o.neutral_lo, o.neutral_hi);
     c.rule = model_rule(af, c.trim.flight);
   });
   return out;
@@ -134,8 +135,8 @@ std::vector<TrimSpeedPoint> trim_speed_polar(const AirframeSpec& spec,
     t.enforce_limits = false;
     return trim(af, t);
   };
-  constexpr double lo_deg = -6.0, step_deg = 0.5;
-  constexpr std::size_t n = 45;  // -6 ... 16 deg
+  constexpr double lo_deg = -8.0, step_deg = 0.5;
+  constexpr std::size_t n = 49;  // -8 ... 16 deg
   std::vector<SteadyTrim> grid(n);
   std::vector<char> ok(n, 0);
   study_detail::parallel_for(n, threads, [&](std::size_t k) {

@@ -106,6 +106,23 @@ double spiral_at_dihedral(const AirframeSpec& spec, double dihedral, const TrimT
   }
 }
 
+SteadyTurnDihedral steady_turn_dihedral(const AirframeSpec& spec, const TrimTarget& target,
+                                        double lo, double hi) {
+  const auto criterion = [&](double g, bool attitude) {
+    const Airframe af = at_dihedral(spec, g * deg, "steady-turn analysis");
+    try {
+      const SteadyTrim t = trim(af, target);
+      // The sign is flipped so that, like the eigenvalue, it is positive when unstable.
+      return -spiral_criterion(lateral_derivatives(af, t.flight, std::nullopt, t.controls),
+                               attitude ? t.flight.theta : t.flight.alpha);
+    } catch (const RuntimeFailure&) {
+      return std::numeric_limits<double>::quiet_NaN();
+    }
+  };
+  return {dihedral_root([&](double g) { return criterion(g, true); }, lo / deg, hi / deg),
+          dihedral_root([&](double g) { return criterion(g, false); }, lo / deg, hi / deg)};
+}
+
 NeutralDihedral neutral_dihedral(const AirframeSpec& spec, double lo, double hi,
                                  const TrimTarget& target) {
   return dihedral_root([&](double g) { return spiral_at_dihedral(spec, g * deg, target); },

@@ -18,7 +18,7 @@ std::vector<double> reproduction_envelope_cas() {
 
 std::vector<double> reproduction_polar_elevators() {
   std::vector<double> out;
-  for (int d = -20; d <= 6; d += 2) out.push_back(d * units::deg);
+  for (int d = -20; d <= 2; d += 2) out.push_back(d * units::deg);
   return out;
 }
 

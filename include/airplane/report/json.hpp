@@ -65,7 +65,10 @@ Json to_json(const LatticeConvergence& s);
 Json to_json(const PlanformResult& p, const PlanformResult& reference);
 /// One speed of the envelope (`airplane envelope --json`): cas_kt, trimmed (and message when
 /// not), alpha_deg, cl, controls_deg (name: deg), throttle (where there is propulsion),
-/// gamma_deg, neutral_dihedral_deg (null when not found, and neutral_message), rule_gamma0_deg,
+/// gamma_deg, neutral_dihedral_deg (null when not found, and neutral_message),
+/// steady_turn_dihedral_deg and steady_turn_level_path_dihedral_deg (the steady-turn
+/// criterion's roots with the trim's attitude and with theta = alpha), theta_deg,
+/// rule_gamma0_deg,
 /// rule (kappa, span_ft, fin_arm_ft, alpha_w_deg, alpha_w0_deg), modes (without eigenvectors)
 /// and trim (the whole general trim's object). The numbers of a speed without a trim are null.
 Json to_json(const EnvelopeCase& c);

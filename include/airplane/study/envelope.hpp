@@ -39,6 +39,10 @@ struct EnvelopeCase {
   /// The dihedral at which the spiral eigenvalue crosses zero, every trial trimmed at this
   /// speed (the elevator re-trimmed at each dihedral).
   NeutralDihedral neutral;
+  /// The steady-turn spiral criterion's roots (rule.hpp) at this speed, with the trim's
+  /// attitude (agrees with `neutral`) and on a level flight path (theta = alpha,
+  /// neutral_dihedral.hpp): how much of the difference from the rule the descent makes.
+  SteadyTurnDihedral turn;
   ModelRule rule;  ///< the rule of thumb with this trim's wing angle of attack
 };
 
@@ -82,7 +86,7 @@ struct TrimSpeedPoint {
 /// The trim speed polar of `spec` at `altitude` (m): for each elevator deflection (rad) the
 /// steady straight flight (glide, or level when `level`) it holds, found as the root in angle
 /// of attack of trim(alpha).elevator - elevator (Brent's method to 1e-9 rad), the trims at
-/// alpha from -6 to 16 deg in steps of 0.5 deg bracketing it; trims beyond the controls' stops
+/// alpha from -8 to 16 deg in steps of 0.5 deg bracketing it; trims beyond the controls' stops
 /// are allowed here (their within_limits false). The elevators in parallel on `threads`.
 std::vector<TrimSpeedPoint> trim_speed_polar(const AirframeSpec& spec,
                                              const std::vector<double>& elevators,

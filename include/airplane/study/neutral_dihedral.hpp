@@ -9,6 +9,7 @@
 
 #include "airplane/airframe.hpp"
 #include "airplane/trim.hpp"
+#include "airplane/units.hpp"
 
 namespace airplane {
 
@@ -53,5 +54,15 @@ struct SteadyTurnDihedral {
   NeutralDihedral level;          ///< theta = 0: the note's eq. (16) with the model's derivatives
 };
 SteadyTurnDihedral steady_turn_dihedral(const AirframeSpec& spec, double altitude);
+
+/// steady_turn_dihedral at `target`: each trial trimmed by the general trim (as
+/// neutral_dihedral at a target), its derivatives with the trim's controls deflected; each
+/// root searched from [lo, hi] (rad) outwards. `with_attitude` takes the trim's Euler pitch
+/// angle theta; here `level` takes theta = alpha, the attitude of the same trim on a level
+/// flight path: the turn's rotation then lies along the stability z axis, without the roll
+/// component -Omega sin(gamma) about the flight path that a glide's descent gives it (the
+/// note's rule assumes none).
+SteadyTurnDihedral steady_turn_dihedral(const AirframeSpec& spec, const TrimTarget& target,
+                                        double lo = 0.0, double hi = 8.0 * units::deg);
 
 }  // namespace airplane

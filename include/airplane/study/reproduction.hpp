@@ -72,7 +72,7 @@ struct NoteReproduction {
 };
 
 /// The calibrated airspeeds and elevator deflections of the reproduction's envelope: 55 ...
-/// 120 kt in steps of 5 kt; -20 ... 6 deg in steps of 2 deg.
+/// 120 kt in steps of 5 kt; -20 ... 2 deg in steps of 2 deg.
 std::vector<double> reproduction_envelope_cas();
 std::vector<double> reproduction_polar_elevators();
 
