@@ -214,6 +214,8 @@ TEST(GeneralTrim, GlidesAt60_83And110KtWithSmallResiduals) {
       EXPECT_LT(s.flight.cm_alpha, 0.0) << what;
       EXPECT_TRUE(s.within_limits) << what;
       EXPECT_EQ(s.throttle, 0.0);
+      EXPECT_EQ(s.controls.throttle, 0.0);
+      EXPECT_TRUE(s.has_propulsion);
       // Straight: aileron and rudder held at zero, wings level.
       EXPECT_EQ(control_deg(s, "aileron"), 0.0);
       EXPECT_EQ(control_deg(s, "rudder"), 0.0);
@@ -222,6 +224,32 @@ TEST(GeneralTrim, GlidesAt60_83And110KtWithSmallResiduals) {
       EXPECT_TRUE(near(s.load_factor, std::cos(s.flight.gamma), 1e-9)) << what;
     }
   }
+}
+
+// Level flight: the throttle holds the flight path at zero; slower needs more trailing edge up.
+TEST(GeneralTrim, LevelFlightAt60_83And110Kt) {
+  for (AeroModel model : {AeroModel::strip, AeroModel::vortex_lattice}) {
+    const Airframe af = controls_airframe(model);
+    double previous = -std::numeric_limits<double>::infinity();
+    for (double kt : {60.0, 83.0, 110.0}) {
+      TrimTarget t = glide_at_kt(kt);
+      t.level = true;
+      const SteadyTrim s = trim(af, t);
+      const std::string what = std::string(to_string(model)) + " level " + std::to_string(kt);
+      expect_steady(af, s, what);
+      EXPECT_EQ(s.flight.gamma, 0.0);
+      EXPECT_GT(s.throttle, 0.0) << what;
+      EXPECT_LT(s.throttle, 1.0) << what;
+      EXPECT_EQ(s.controls.throttle, s.throttle);
+      const double e = control_deg(s, "elevator");
+      EXPECT_GT(e, previous) << what;
+      previous = e;
+    }
+  }
+  // Not enough power: far beyond the O-200's top speed.
+  TrimTarget fast = glide_at_kt(200.0);
+  fast.level = true;
+  EXPECT_THAT(failure_of(controls_airframe(), fast), HasSubstr("not enough power"));
 }
 
 // Positive elevator is trailing edge down (a right-hand turn about the hinge line, root to tip,
@@ -379,11 +407,13 @@ TEST(GeneralTrim, MissingControlsAndPropulsionAreInputErrors) {
   EXPECT_THAT(no_rudder, HasSubstr("expected the control rudder"));
   EXPECT_THAT(no_rudder, HasSubstr("found the controls: aileron, elevator, yaw"));
   EXPECT_NO_THROW(trim(af, glide_at_kt(83.0)));  // straight flight needs no rudder
-  EXPECT_THAT(input_error_of([] {
-                TrimTarget t = glide_at_kt(83.0);
-                t.level = true;
-                trim(controls_airframe(), t);
-              }),
+  // Level flight needs thrust: the controls model without its engine's.
+  AirframeSpec no_engine = bundled("cessna150-controls");
+  no_engine.thrusts.clear();
+  const Airframe glider = compile(no_engine);
+  TrimTarget level = glide_at_kt(83.0);
+  level.level = true;
+  EXPECT_THAT(input_error_of([&] { trim(glider, level); }),
               HasSubstr("no propulsion: level flight needs thrust"));
   EXPECT_THAT(input_error_of([] { trim(controls_airframe(), glide_at_kt(-10.0)); }),
               HasSubstr("expected a speed > 0"));
