@@ -427,9 +427,6 @@ std::string controls_list(const Airframe& af) {
   return s.empty() ? "none" : s;
 }
 
-// Whether the airframe has propulsion (thrust items): level flight needs it.
-bool has_thrust(const Airframe& af) { return has_propulsion(af); }
-
 std::string describe(const TrimTarget& t) {
   std::string s;
   switch (t.speed) {
@@ -500,7 +497,7 @@ SteadyTrim trim(const Airframe& af, const TrimTarget& target, const Environment&
         describe(target), af.name, missing.size() > 1 ? "s" : "", m,
         turning ? "elevator, aileron and rudder" : "the elevator", controls_list(af)));
   }
-  const bool propulsion = has_thrust(af);
+  const bool propulsion = has_propulsion(af);
   if (target.level && !propulsion)
     throw InputError(
         fmt::format("cannot trim {}: model '{}' has no propulsion: level flight "
@@ -616,6 +613,21 @@ SteadyTrim trim(const Airframe& af, const TrimTarget& target, const Environment&
         "zero the lateral equations leave a residual {:.3g} (a straight trim solves the "
         "longitudinal ones only)",
         describe(target), lateral));
+  if (!(worst <= trim_tolerance) && target.level) {
+    // Level flight failed: the same flight at full throttle with the flight path free says
+    // whether the power suffices (the thrust falls to zero at the propeller's V0, so the
+    // throttle may have no effect at all).
+    Problem full = pr;
+    std::replace(full.unknowns.begin(), full.unknowns.end(), static_cast<int>(p_throttle),
+                 static_cast<int>(p_gamma));
+    Params q = p;
+    q[p_throttle] = 1.0;
+    solve(full, q);
+    if (max_norm(full.residual(q)) <= trim_tolerance && q[p_gamma] < 0.0)
+      throw RuntimeFailure(
+          fmt::format("no trim at {}: not enough power: at full throttle it descends at {:.3f} deg",
+                      describe(target), q[p_gamma] / deg));
+  }
   if (!(worst <= trim_tolerance)) {
     std::string unk;
     for (int k : pr.unknowns)

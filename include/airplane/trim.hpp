@@ -107,8 +107,9 @@ struct SteadyTrim {
   /// (about the trim, controls and rates held), residual (max norm of `residuals`) and the
   /// trimmed state (heading north, at `altitude`).
   TrimResult flight;
-  /// The deflections that hold the trim, rad (indexed like Airframe::controls): pass them in
-  /// Environment::controls to fly or linearise about the trim.
+  /// The deflections that hold the trim, rad (indexed like Airframe::controls), and its
+  /// throttle (Controls::throttle): pass them in Environment::controls to fly or linearise
+  /// about the trim.
   Controls controls;
   std::vector<TrimControl> control_values;  ///< every control of the airframe, in its order
   bool has_propulsion = false;  ///< whether the airframe has thrust (throttle is meaningful)

@@ -8,6 +8,7 @@ import pytest
 from test_cli import MODELS, run, run_json
 
 CONTROLS = str(MODELS / "cessna150-controls.toml")
+SAILPLANE = str(MODELS.parent / "examples" / "sailplane.avl")
 
 
 def test_without_a_target_trim_is_the_notes_glide():
@@ -26,7 +27,7 @@ def test_glides_at_three_speeds(aero):
                     "controls_deg", "control_limits_deg", "load_factor", "bank_deg",
                     "residuals", "within_limits"):
             assert key in t, key
-        assert "throttle" not in t  # no propulsion
+        assert t["throttle"] == 0  # a glide: power off
         assert t["cas_kt"] == pytest.approx(kt, rel=1e-10)
         assert t["residual"] < 1e-10
         assert max(abs(r) for r in t["residuals"].values()) < 1e-10
@@ -71,11 +72,29 @@ def test_no_trim_says_why():
     (["--cas-kt", 80, "--turn-bank-deg", 30, "--turn-rate-deg-s", 5],
      "--turn-bank-deg excludes --turn-rate-deg-s"),
     (["--cas-kt", 80, "--turn-bank-deg", 95], "--turn-bank-deg: expected a number from -89"),
-    (["--cas-kt", 80, "--level"], "has no propulsion: level flight needs thrust"),
 ])
 def test_bad_trim_options(args, message):
     p = run("trim", CONTROLS, *args, check=False)
     assert p.returncode == 2 and message in p.stderr, p.stderr
+
+
+def test_level_flight():
+    levels = [run_json("trim", CONTROLS, "--cas-kt", kt, "--level") for kt in (60, 83, 110)]
+    for t in levels:
+        assert t["gamma_deg"] == 0 and 0 < t["throttle"] < 1 and t["residual"] < 1e-10
+    assert [t["throttle"] for t in levels] == sorted(t["throttle"] for t in levels)
+    p = run("trim", CONTROLS, "--cas-kt", 200, "--level", check=False)
+    assert p.returncode == 1 and "not enough power" in p.stderr, p.stderr
+    # The sailplane has an elevator and no engine.
+    p = run("trim", SAILPLANE, "--cas-kt", 45, "--level", check=False)
+    assert p.returncode == 2 and "has no propulsion: level flight needs thrust" in p.stderr
+
+
+def test_an_imported_avl_model_trims_with_its_elevator():
+    t = run_json("trim", SAILPLANE, "--cl", 0.6, "--turn-bank-deg", 20)
+    assert t["cl"] == pytest.approx(0.6, rel=1e-9)
+    assert set(t["controls_deg"]) >= {"elevator", "aileron", "rudder"}
+    assert t["residual"] < 1e-10
 
 
 def test_a_model_without_an_elevator_says_so():
