@@ -1042,7 +1042,76 @@ void envelope_section(Page& page, const NoteReproduction& r) {
         untrimmed += fmt::format("<li>{}, {:.0f} kt: {}</li>", to_string(env[k].planform),
                                  c.cas / u::kt, html_escape(c.message));
   page.set_html("envelope_untrimmed", untrimmed);
-  page.set_html("envelope_why", "");
+  // Where the rule holds: level flight and the glide against the rule (within 10 %), the
+  // descent's share (the glide's derivatives on a level path), the planforms' ratios.
+  const auto within = [&](const std::vector<double>& sim, const std::vector<double>& rule) {
+    double lo = NAN, hi = NAN;
+    for (std::size_t i = 0; i < sim.size(); ++i)
+      if (std::isfinite(sim[i]) && std::abs(sim[i] / rule[i] - 1.0) <= 0.1) {
+        const double v = r.envelope_cas[i] / u::kt;
+        lo = std::isfinite(lo) ? lo : v;
+        hi = v;
+      }
+    return std::isfinite(lo) ? fmt::format("from {:.0f} to {:.0f} kt", lo, hi)
+                             : std::string("at none of these speeds");
+  };
+  std::vector<double> glide, level_sim, path, rule_exact;
+  for (std::size_t i = 0; i < ref.cases.size(); ++i) {
+    const EnvelopeCase& g = ref.cases[i];
+    glide.push_back(gamma0_of(g));
+    level_sim.push_back(i < r.envelope_level.size() ? gamma0_of(r.envelope_level[i]) : NAN);
+    path.push_back(g.trimmed && g.turn.level.found ? g.turn.level.dihedral / u::deg : NAN);
+    rule_exact.push_back(g.trimmed ? ref.gamma0_rule_exact[i] / u::deg : NAN);
+  }
+  const std::size_t first = 0, last = ref.cases.size() - 1;
+  const auto ratio = [&](const std::vector<double>& v, std::size_t i) {
+    return fmt::format("{:.2f}", v[i] / rule_exact[i]);
+  };
+  const auto at = [&](std::size_t i) { return fmt::format("{:.0f} kt", r.envelope_cas[i] / u::kt); };
+  std::string planform_ratios;
+  for (std::size_t k = 1; k < env.size(); ++k)
+    planform_ratios += fmt::format(
+        "{}{}: {:.3f} at {} and {:.3f} at {} (κ ratio {:.3f})", k > 1 ? "; " : "",
+        to_string(env[k].planform), gamma0_of(env[k].cases[first]) / glide[first], at(first),
+        gamma0_of(env[k].cases[last]) / glide[last], at(last), env[k].kappa_exact / ref.kappa_exact);
+  const bool complete = ref.cases[first].trimmed && ref.cases[last].trimmed &&
+                        r.envelope_level.size() == ref.cases.size();
+  page.set_html(
+      "envelope_why",
+      !complete
+          ? std::string()
+          : fmt::format(
+                "Where the rule holds: in level flight the simulated Γ0 is within 10% of the "
+                "rule {} (simulated/rule {} at {}, {} at {}); in the power-off glide {} "
+                "({} at {}, {} at {}). The difference is the descent. A glide's flight path "
+                "is inclined (γ = {:.2f}° at {}, {:.2f}° at {}), so the rotation of a steady "
+                "turn, which is about the vertical, has a roll component −Ω sin γ about the "
+                "flight path, and the roll damping L<sub>p</sub> resists it. L<sub>p</sub> "
+                "does not depend on the lift, while the L<sub>r</sub> of the rule (eq. 7) "
+                "grows with it: the faster and the flatter the wing, the more the descent "
+                "weighs. With the glide's own derivatives but the turn on a level path "
+                "(θ = α: the rotation about the stability z axis, as the rule assumes) the "
+                "steady-turn criterion gives Γ0 = {:.2f}° at {} and {:.2f}° at {}, "
+                "simulated/rule {} and {}: most of the glide's departure at speed is the "
+                "descent. What remains is largest at high lift: at C_L = {:.2f} even on a "
+                "level path Γ0 is {:.0f}% {} the rule: there the rule's derivative "
+                "estimates (eqs. 7, 10, 12) depart from the model's own (taken apart one by "
+                "one at the note's 83 kt above). "
+                "The planforms keep their order across the range: Γ0 relative to the "
+                "rectangular wing's {}, so the rule's dependence on the lift distribution "
+                "holds at every speed even where its level does not.",
+                within(level_sim, rule_exact), ratio(level_sim, first), at(first),
+                ratio(level_sim, last), at(last),
+                within(glide, rule_exact) == "at none of these speeds"
+                    ? std::string("at none of these speeds")
+                    : "only " + within(glide, rule_exact),
+                ratio(glide, first), at(first), ratio(glide, last), at(last),
+                ref.cases[first].trim.flight.gamma / u::deg, at(first),
+                ref.cases[last].trim.flight.gamma / u::deg, at(last), path[first], at(first),
+                path[last], at(last), ratio(path, first), ratio(path, last),
+                ref.cases[first].trim.flight.cl,
+                100.0 * std::abs(1.0 - path[first] / rule_exact[first]),
+                path[first] < rule_exact[first] ? "below" : "above", planform_ratios));
 }
 
 // Sections with templates of their own, rendered in this order into the page's {{sections}}:
