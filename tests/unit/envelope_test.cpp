@@ -81,17 +81,20 @@ TEST(Envelope, Gamma0At83KtIsTheRootOfADirectSweepAtThatTrim) {
   EXPECT_LT(spiral_here(spec, g0 + 0.01 * deg, 83 * kt), 0.0);
 }
 
-// At the speed the airframe glides at with its controls at zero, the envelope is the note's
-// study: the elevator is zero and Gamma0 is the note's reproduction's.
-TEST(Envelope, AtTheUncontrolledGlideSpeedItIsTheNotesStudy) {
+// At the speed the airframe glides at with its controls at zero, the envelope's trim is the
+// note's glide: the elevator zero, the same angle of attack and spiral mode. (Its Gamma0
+// differs from the note's, 6.13 against 6.22 deg: here every trial dihedral is trimmed at this
+// speed with the elevator, there each glides at its own speed with the elevator at zero.)
+TEST(Envelope, AtTheUncontrolledGlideSpeedItIsTheNotesGlide) {
   const AirframeSpec spec = bundled("cessna150-controls");
-  const TrimResult glide = trim(compile(spec), test_altitude_m);
+  const Airframe af = compile(spec);
+  const TrimResult glide = trim(af, test_altitude_m);
   const EnvelopeCase c = only_case(spec, glide.cas);
   ASSERT_TRUE(c.trimmed);
   EXPECT_NEAR(elevator_of(c.trim), 0.0, 1e-8);
   EXPECT_NEAR(c.trim.flight.alpha, glide.alpha, 1e-9);
-  const NeutralDihedral note = neutral_dihedral(spec, 0.0, 8.0 * deg, test_altitude_m);
-  EXPECT_NEAR(c.neutral.dihedral / deg, note.dihedral / deg, 0.01);
+  const double note_spiral = spiral_eigenvalue(find_modes(af, linearize(af, glide.state)));
+  EXPECT_NEAR(spiral_eigenvalue(c.modes), note_spiral, 1e-6 * std::abs(note_spiral));
 }
 
 TEST(Envelope, LevelFlightNeedsThrottle) {
