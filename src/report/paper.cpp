@@ -1182,11 +1182,17 @@ PaperResult write_paper(const PaperOptions& o) {
 
   // Beyond the note, the envelope: the bundled controls model (elevator, propulsion) and its
   // variants with the other planform models' wings, --set resolved against each.
+  // A --set that names a number the controls model does not have (its wing and tail are made
+  // of sections: a generator's span or area is none of its keys) leaves the section out.
   const AirframeSpec controls_file = read_model(resolve_model("cessna150-controls"));
-  std::vector<AirframeSpec> envelope_models = {
-      edited(controls_file, resolve_overrides(controls_file, o.overrides))};
-  for (std::size_t k = 1; k < planforms.size(); ++k)
-    envelope_models.push_back(with_wing_of(envelope_models.front(), planforms[k]));
+  std::vector<AirframeSpec> envelope_models;
+  try {
+    envelope_models = {edited(controls_file, resolve_overrides(controls_file, o.overrides))};
+    for (std::size_t k = 1; k < planforms.size(); ++k)
+      envelope_models.push_back(with_wing_of(envelope_models.front(), planforms[k]));
+  } catch (const InputError&) {
+    envelope_models.clear();
+  }
 
   ReproductionOptions ro;
   ro.altitude = o.altitude;
