@@ -64,6 +64,7 @@ add_library(airplane_lib
   src/bundled_models.cpp
   src/dynamics.cpp
   src/error.cpp
+  src/inputs.cpp
   src/integrate.cpp
   src/linearize.cpp
   src/mass.cpp
@@ -90,6 +91,7 @@ add_library(airplane_lib
   src/io/avl_model.cpp
   src/io/csv.cpp
   src/io/initial_file.cpp
+  src/io/inputs_file.cpp
   src/io/model_file.cpp
   src/io/overrides.cpp
   src/io/ranges.cpp

@@ -10,6 +10,7 @@
 #include <pybind11/stl.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <complex>
 #include <cstdlib>
@@ -51,6 +52,58 @@ double altitude_m(double altitude_ft) {
 
 double check_dihedral(double dihedral_deg) {
   return check_range(dihedral_deg, -90.0, 90.0, "dihedral_deg", "deg");
+}
+
+// ---- Pilot inputs: a file, or dicts with a file's keys ----
+
+// A Python value as TOML: strings as JSON string literals (valid TOML basic strings), numbers,
+// booleans, and lists of them.
+std::string toml_value(const py::handle& v, const std::string& key) {
+  if (py::isinstance<py::bool_>(v)) return v.cast<bool>() ? "true" : "false";
+  if (py::isinstance<py::int_>(v)) return fmt::format("{}", v.cast<long long>());
+  if (py::isinstance<py::float_>(v)) return fmt::format("{:.17g}", v.cast<double>());
+  if (py::isinstance<py::str>(v)) return Json(v.cast<std::string>()).dump();
+  if (py::isinstance<py::list>(v) || py::isinstance<py::tuple>(v)) {
+    std::string out = "[";
+    for (const py::handle& e : v) out += (out.size() > 1 ? ", " : "") + toml_value(e, key);
+    return out + "]";
+  }
+  throw InputError(
+      {"inputs"},
+      fmt::format("{}: expected a number, a string or a list, found a "
+                  "Python {}",
+                  key, py::str(py::type::handle_of(v).attr("__name__")).cast<std::string>()));
+}
+
+// The inputs of `inputs`: a path (str or os.PathLike) to an inputs file, or a list of dicts
+// with the file's keys, one per [[input]] (read by the same reader: the same checks, reported
+// as "inputs: input N: key: ...").
+std::vector<InputSpec> inputs_of(const py::object& inputs) {
+  if (!py::isinstance<py::list>(inputs) && !py::isinstance<py::tuple>(inputs)) {
+    const py::object os = py::module_::import("os");
+    return read_inputs_file(py::str(os.attr("fspath")(inputs)).cast<std::string>());
+  }
+  std::string text;
+  for (const py::handle& item : inputs) {
+    if (!py::isinstance<py::dict>(item))
+      throw InputError({"inputs"},
+                       "expected a list of dicts, one per input, found an item "
+                       "that is not a dict");
+    text += "[[input]]\n";
+    for (const auto& [k, v] : item.cast<py::dict>()) {
+      const std::string key = py::str(k).cast<std::string>();
+      const bool bare = !key.empty() && std::all_of(key.begin(), key.end(), [](char c) {
+        return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
+      });
+      text += (bare ? key : Json(key).dump()) + " = " + toml_value(v, key) + "\n";
+    }
+  }
+  if (text.empty()) return {};
+  try {
+    return parse_inputs(text, "inputs");
+  } catch (const InputError& e) {
+    throw InputError({"inputs"}, e.detail());  // no lines: the text is the dicts'
+  }
 }
 
 // ---- Finding the bundled models ----
@@ -303,11 +356,17 @@ class Model {
     return Trim{af.name, airplane::trim(af, h)};
   }
 
-  py::dict simulate(std::optional<double> dihedral_deg, double sideslip_deg, double dt,
-                    double duration, const std::string& integrator, long long every,
-                    double altitude_ft) const {
+  py::dict simulate(std::optional<double> dihedral_deg, std::optional<double> sideslip_deg,
+                    double dt, double duration, const std::string& integrator, long long every,
+                    double altitude_ft, const py::object& inputs,
+                    std::optional<double> bank_deg) const {
     const double h = altitude_m(altitude_ft);
-    const double beta = check_range(sideslip_deg, -90.0, 90.0, "sideslip_deg", "deg") * u::deg;
+    // As the command line: the note's 1 deg of sideslip, none for a bank release unless given.
+    const double beta = check_range(sideslip_deg.value_or(bank_deg ? 0.0 : 1.0), -90.0, 90.0,
+                                    "sideslip_deg", "deg") *
+                        u::deg;
+    const double phi =
+        bank_deg ? check_range(*bank_deg, -90.0, 90.0, "bank_deg", "deg") * u::deg : 0.0;
     const std::optional<Method> method = method_from_name(integrator);
     if (!method)
       throw InputError({"integrator"},
@@ -318,13 +377,21 @@ class Model {
     f.duration = duration;
     f.every = every;
     const Airframe af = airframe(dihedral_deg);
+    ControlSchedule schedule;
+    if (!inputs.is_none()) schedule = compile_schedule(af, inputs_of(inputs));
+    f.schedule = &schedule;
 
-    // Fly without the GIL, keeping each column in a vector of its own.
-    std::vector<std::vector<double>> columns(flight_columns.size());
+    // Fly without the GIL, keeping each column in a vector of its own: the state's, then the
+    // controls' deflections as applied.
+    const std::size_t n_state = flight_columns.size(), n_controls = af.controls.size();
+    const std::vector<std::string> control_names = control_columns(af.controls);
+    std::vector<std::vector<double>> columns(n_state + n_controls);
+    std::vector<double> deflections(n_controls);
     FlightResult r;
     {
       py::gil_scoped_release unlocked;
-      const State x0 = with_sideslip(airplane::trim(af, h), beta);
+      State x0 = with_sideslip(airplane::trim(af, h), beta);
+      if (bank_deg) x0 = with_bank(x0, phi);
       if (std::isfinite(dt) && dt > 0.0 && std::isfinite(duration) && every >= 1) {
         const double rows = std::ceil(duration / dt / static_cast<double>(every)) + 2.0;
         for (auto& c : columns) c.reserve(static_cast<std::size_t>(std::min(rows, 1048576.0)));
@@ -332,11 +399,15 @@ class Model {
       r = fly(af, x0, f, [&](double t, const State& x) {
         const auto row = flight_row(t, x);
         for (std::size_t i = 0; i < row.size(); ++i) columns[i].push_back(row[i]);
+        control_row(controls_at(schedule, f.environment.controls, t), n_controls, deflections);
+        for (std::size_t i = 0; i < n_controls; ++i) columns[n_state + i].push_back(deflections[i]);
       });
     }
     py::dict out;
-    for (std::size_t i = 0; i < flight_columns.size(); ++i)
+    for (std::size_t i = 0; i < n_state; ++i)
       out[flight_columns[i]] = to_numpy(std::move(columns[i]));
+    for (std::size_t i = 0; i < n_controls; ++i)
+      out[py::str(control_names[i])] = to_numpy(std::move(columns[n_state + i]));
     // A flight that stopped early keeps its history up to the stop, with a warning.
     if (!r.ok() && PyErr_WarnEx(PyExc_RuntimeWarning, r.message.c_str(), 1) != 0)
       throw py::error_already_set();
@@ -538,9 +609,10 @@ void define_module(py::module_& m) {
            "    alpha_deg, gamma_deg, theta_deg, cas_kt, tas_kt, eas_kt, cl, cd, residual, ...\n\n"
            "Raises RuntimeFailure (a RuntimeError) when no steady glide exists.")
       .def("simulate", &Model::simulate, py::arg("dihedral_deg") = py::none(),
-           py::arg("sideslip_deg") = 1.0, py::arg("dt") = 0.01, py::arg("duration") = 100.0,
+           py::arg("sideslip_deg") = py::none(), py::arg("dt") = 0.01, py::arg("duration") = 100.0,
            py::arg("integrator") = "euler", py::arg("every") = 1,
-           py::arg("altitude_ft") = default_altitude_ft,
+           py::arg("altitude_ft") = default_altitude_ft, py::arg("inputs") = py::none(),
+           py::arg("bank_deg") = py::none(),
            "Flies the nonlinear model from trim plus a sideslip: by default the note's run\n"
            "(1 deg of sideslip, 100 s at dt = 0.01 s with the note's first-order scheme).\n"
            "Releases the GIL while it flies.\n\n"
@@ -548,8 +620,17 @@ void define_module(py::module_& m) {
            "----------\n"
            "dihedral_deg : float or None\n"
            "    Wing dihedral, deg, replacing the model file's (None: the file's).\n"
-           "sideslip_deg : float\n"
-           "    Initial sideslip, deg (positive: air from the right), -90 ... 90.\n"
+           "sideslip_deg : float or None\n"
+           "    Initial sideslip, deg (positive: air from the right), -90 ... 90 (None: 1 deg,\n"
+           "    the note's; 0 with bank_deg).\n"
+           "inputs : str, os.PathLike, list of dict, or None\n"
+           "    Pilot inputs added to the start's controls: an inputs file (docs/inputs.md),\n"
+           "    or one dict per input with the file's keys, e.g. [{'control': 'elevator',\n"
+           "    'type': 'doublet', 'start_s': 1.0, 'duration_s': 1.0, 'amplitude_deg': 2.0}].\n"
+           "bank_deg : float or None\n"
+           "    Start banked: the trim turned by this angle, deg (right wing down), about the\n"
+           "    wind axis (airspeed, alpha, sideslip unchanged) and released: the spiral\n"
+           "    check.\n"
            "dt : float\n"
            "    Time step, s (dopri5: the output interval), > 0.\n"
            "duration : float\n"
@@ -565,7 +646,9 @@ void define_module(py::module_& m) {
            "dict of str to numpy.ndarray (float64)\n"
            "    One array per column of `airplane simulate`'s CSV, keyed by flight_columns:\n"
            "    t_s, p_rad_s, q_rad_s, r_rad_s, phi_deg, theta_deg, psi_deg, alpha_deg,\n"
-           "    beta_deg, tas_kt, cas_kt, altitude_ft, x_ft, y_ft, u_ft_s, v_ft_s, w_ft_s.\n"
+           "    beta_deg, tas_kt, cas_kt, altitude_ft, x_ft, y_ft, u_ft_s, v_ft_s, w_ft_s;\n"
+           "    then, for a model with controls, delta_<name>_deg per control: the\n"
+           "    deflection applied (start value plus inputs).\n"
            "    A flight that stops early (at the ground, say) returns the history up to the\n"
            "    stop and warns (RuntimeWarning) why.")
       .def("modes", &Model::modes, py::arg("dihedral_deg") = py::none(),

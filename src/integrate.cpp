@@ -8,6 +8,7 @@
 
 #include "airplane/atmosphere.hpp"
 #include "airplane/error.hpp"
+#include "airplane/inputs.hpp"
 
 namespace airplane {
 
@@ -62,10 +63,14 @@ State normalized(State x) {
   return x;
 }
 
-}  // namespace
-
-State step_euler(const Airframe& af, const State& x, double h, const Environment& env) {
-  const StateDerivative d = derivative(af, x, env);
+// The stepping schemes below take `env_at(c)`, the environment at the stage time t0 + c h
+// (c in [0, 1]) of the step: a constant one without pilot inputs (the public step_*()), the
+// scheduled controls in fly(). Always inlined, so that the constant case compiles to the
+// same code as a direct reference.
+template <class EnvAt>
+[[gnu::always_inline]] inline State euler_step(const Airframe& af, const State& x, double h,
+                                               EnvAt&& env_at) {
+  const StateDerivative d = derivative(af, x, env_at(0.0));
   State n;
   // Velocities first, with the loads at t_n.
   n.v_b = x.v_b + h * d.v_dot_b;
@@ -75,8 +80,6 @@ State step_euler(const Airframe& af, const State& x, double h, const Environment
   n.q_nb = (x.q_nb * quat_from_rotation_vector(h * n.omega_b)).normalized();
   return n;
 }
-
-namespace {
 
 // x + h d, componentwise (the quaternion's coefficients too, not renormalised). Always inlined
 // into step_rk4(), which calls it four times a step.
@@ -101,17 +104,58 @@ StateDerivative rk4_sum(const StateDerivative& a, const StateDerivative& b,
   return m;
 }
 
-}  // namespace
-
-State step_rk4(const Airframe& af, const State& x, double h, const Environment& env) {
+template <class EnvAt>
+[[gnu::always_inline]] inline State rk4_step(const Airframe& af, const State& x, double h,
+                                             EnvAt&& env_at) {
   // Classical Runge-Kutta on the state's 13 components: x+ = x + (h / 6) (k1 + 2 k2 + 2 k3 + k4),
   // the quaternion renormalised after the step. (h / 6 multiplies the sum rather than the sum
   // being divided by 6: the same step to within a rounding of the increment.)
-  const StateDerivative k1 = derivative(af, x, env);
-  const StateDerivative k2 = derivative(af, advanced(x, k1, 0.5 * h), env);
-  const StateDerivative k3 = derivative(af, advanced(x, k2, 0.5 * h), env);
-  const StateDerivative k4 = derivative(af, advanced(x, k3, h), env);
+  const StateDerivative k1 = derivative(af, x, env_at(0.0));
+  const StateDerivative k2 = derivative(af, advanced(x, k1, 0.5 * h), env_at(0.5));
+  const StateDerivative k3 = derivative(af, advanced(x, k2, 0.5 * h), env_at(0.5));
+  const StateDerivative k4 = derivative(af, advanced(x, k3, h), env_at(1.0));
   return normalized(advanced(x, rk4_sum(k1, k2, k3, k4), h / 6.0));
+}
+
+// The environment of every stage: `env` itself.
+struct ConstantEnvironment {
+  const Environment& env;
+  const Environment& operator()(double) const { return env; }
+};
+
+// The environment at the stages of a step from t0 to t1 with the pilot inputs of `schedule`
+// added to env.controls: every stage on the pieces in force from t0 (the step ends on the next
+// breakpoint or before it), the last stage at exactly t1.
+class ScheduledEnvironment {
+ public:
+  ScheduledEnvironment(const ControlSchedule& schedule, const Environment& env)
+      : schedule_(schedule), base_(env.controls), env_(env) {}
+  void begin_step(double t0, double t1) {
+    t0_ = t0;
+    t1_ = t1;
+  }
+  const Environment& operator()(double c) {
+    const double t = c == 1.0 ? t1_ : t0_ + c * (t1_ - t0_);
+    env_.controls = base_;
+    add_inputs(schedule_, t, t0_, env_.controls);
+    return env_;
+  }
+
+ private:
+  const ControlSchedule& schedule_;
+  Controls base_;
+  Environment env_;
+  double t0_ = 0.0, t1_ = 0.0;
+};
+
+}  // namespace
+
+State step_euler(const Airframe& af, const State& x, double h, const Environment& env) {
+  return euler_step(af, x, h, ConstantEnvironment{env});
+}
+
+State step_rk4(const Airframe& af, const State& x, double h, const Environment& env) {
+  return rk4_step(af, x, h, ConstantEnvironment{env});
 }
 
 namespace {
@@ -146,16 +190,20 @@ struct Dopri5Attempt {
   StateVector r[5];  // the coefficients of the continuous extension
 };
 
+// The stage times c_i of the tableau (the first is 0, the seventh 1).
+constexpr double c2 = 1.0 / 5.0, c3 = 3.0 / 10.0, c4 = 4.0 / 5.0, c5 = 8.0 / 9.0;
+
+template <class EnvAt>
 Dopri5Attempt attempt_dopri5(const Airframe& af, const StateVector& y, const StateVector& k1,
-                             double h, const Tolerance& tol, const Environment& env) {
-  const StateVector k2 = rate(af, y + h * (a21 * k1), env);
-  const StateVector k3 = rate(af, y + h * (a31 * k1 + a32 * k2), env);
-  const StateVector k4 = rate(af, y + h * (a41 * k1 + a42 * k2 + a43 * k3), env);
-  const StateVector k5 = rate(af, y + h * (a51 * k1 + a52 * k2 + a53 * k3 + a54 * k4), env);
+                             double h, const Tolerance& tol, EnvAt&& env_at) {
+  const StateVector k2 = rate(af, y + h * (a21 * k1), env_at(c2));
+  const StateVector k3 = rate(af, y + h * (a31 * k1 + a32 * k2), env_at(c3));
+  const StateVector k4 = rate(af, y + h * (a41 * k1 + a42 * k2 + a43 * k3), env_at(c4));
+  const StateVector k5 = rate(af, y + h * (a51 * k1 + a52 * k2 + a53 * k3 + a54 * k4), env_at(c5));
   const StateVector k6 =
-      rate(af, y + h * (a61 * k1 + a62 * k2 + a63 * k3 + a64 * k4 + a65 * k5), env);
+      rate(af, y + h * (a61 * k1 + a62 * k2 + a63 * k3 + a64 * k4 + a65 * k5), env_at(1.0));
   StateVector y5 = y + h * (b1 * k1 + b3 * k3 + b4 * k4 + b5 * k5 + b6 * k6);
-  StateVector k7 = rate(af, y5, env);
+  StateVector k7 = rate(af, y5, env_at(1.0));
   const StateVector err = h * (e1 * k1 + e3 * k3 + e4 * k4 + e5 * k5 + e6 * k6 + e7 * k7);
   // Scaled RMS error norm (Hairer et al., eq. II.4.11).
   const StateVector scale =
@@ -203,7 +251,7 @@ State dense_output(const Dopri5Attempt& a, double theta) {
 AdaptiveStep step_dopri5(const Airframe& af, const State& x, double h, const Tolerance& tol,
                          const Environment& env) {
   const StateVector y = to_vector(x);
-  AdaptiveStep s = attempt_dopri5(af, y, rate(af, y, env), h, tol, env).step;
+  AdaptiveStep s = attempt_dopri5(af, y, rate(af, y, env), h, tol, ConstantEnvironment{env}).step;
   if (!s.accepted) s.state = x;
   return s;
 }
@@ -314,6 +362,11 @@ FlightResult fly(const Airframe& af, const State& x0, const FlightOptions& o,
     return fmt::format("at t = {:.10g} s a step left the atmosphere model: {}", r.t, e.what());
   };
 
+  // With pilot inputs, the environment of every stage holds the scheduled controls, and every
+  // step ends on the schedule's next breakpoint when it would pass it.
+  std::optional<ScheduledEnvironment> scheduled;
+  if (o.schedule && !o.schedule->empty()) scheduled.emplace(*o.schedule, o.environment);
+
   if (o.method == Method::dopri5) {
     // Output at t_k = k * dt * every, from the continuous extension of the step that spans
     // t_k, so that the steps keep the size the error control chose; only the last step is
@@ -331,19 +384,41 @@ FlightResult fly(const Airframe& af, const State& x0, const FlightOptions& o,
     long long k = 1;  // the next output
     double h = std::min(interval, 1e-3);
     StateVector y = to_vector(r.state), k1;
+    // The slope at the start of a step from r.t (on the inputs in force from r.t).
+    const auto first_slope = [&] {
+      if (!scheduled) return rate(af, y, o.environment);
+      scheduled->begin_step(r.t, r.t);
+      return rate(af, y, (*scheduled)(0.0));
+    };
     try {
-      k1 = rate(af, y, o.environment);
+      k1 = first_slope();
     } catch (const OutsideAtmosphere& e) {
       return end(StopReason::atmosphere, atmosphere_message(e));
     }
     r.evaluations += 1;
     while (k <= outputs) {
       if (cancelled()) return end(StopReason::cancelled, cancel_message());
-      const bool last = h >= o.duration - r.t;
-      const double h_try = last ? o.duration - r.t : h;
+      // The step is cut to end on the duration, or on the inputs' next breakpoint.
+      double limit = o.duration;
+      bool at_breakpoint = false;
+      if (scheduled) {
+        const double b = next_breakpoint(*o.schedule, r.t);
+        if (b < o.duration) {
+          limit = b;
+          at_breakpoint = true;
+        }
+      }
+      const bool last = h >= limit - r.t;
+      const double h_try = last ? limit - r.t : h;
+      const double t0 = r.t, t1 = last ? limit : r.t + h_try;
       Dopri5Attempt s;
       try {
-        s = attempt_dopri5(af, y, k1, h_try, o.tolerance, o.environment);
+        if (scheduled) {
+          scheduled->begin_step(t0, t1);
+          s = attempt_dopri5(af, y, k1, h_try, o.tolerance, *scheduled);
+        } else {
+          s = attempt_dopri5(af, y, k1, h_try, o.tolerance, ConstantEnvironment{o.environment});
+        }
       } catch (const OutsideAtmosphere& e) {
         return end(StopReason::atmosphere, atmosphere_message(e));
       }
@@ -356,7 +431,6 @@ FlightResult fly(const Airframe& af, const State& x0, const FlightOptions& o,
                      fmt::format("the adaptive step size collapsed at t = {:.10g} s", r.t));
         continue;
       }
-      const double t0 = r.t, t1 = last ? o.duration : r.t + h_try;
       // The outputs inside the step, each checked as a state of its own.
       for (; k <= outputs && output_time(k) < t1; ++k) {
         const double t = output_time(k);
@@ -370,7 +444,17 @@ FlightResult fly(const Airframe& af, const State& x0, const FlightOptions& o,
       }
       y = to_vector(r.state);
       k1 = s.k7;
-      // Keep the proposed step unless this one was shortened to end the flight.
+      // On a breakpoint the inputs change: the next step's first slope is not this one's last.
+      if (last && at_breakpoint) {
+        try {
+          k1 = first_slope();
+        } catch (const OutsideAtmosphere& e) {
+          return end(StopReason::atmosphere, atmosphere_message(e));
+        }
+        r.evaluations += 1;
+      }
+      // Keep the proposed step unless this one was shortened to end the flight (or on a
+      // breakpoint).
       if (!last || s.step.h_next < h) h = s.step.h_next;
     }
     return r;
@@ -380,20 +464,40 @@ FlightResult fly(const Airframe& af, const State& x0, const FlightOptions& o,
   const long long n =
       o.duration > 0.0 ? std::max(1LL, static_cast<long long>(std::ceil(o.duration / o.dt - 1e-9)))
                        : 0;
+  // One step from r.t to t1.
+  const auto fixed_step = [&](double t1) {
+    const double h = t1 - r.t;
+    if (scheduled) {
+      scheduled->begin_step(r.t, t1);
+      return (o.method == Method::rk4) ? rk4_step(af, r.state, h, *scheduled)
+                                       : euler_step(af, r.state, h, *scheduled);
+    }
+    return (o.method == Method::rk4) ? step_rk4(af, r.state, h, o.environment)
+                                     : step_euler(af, r.state, h, o.environment);
+  };
+  // Steps to t1 and accepts the state there; false when the flight ends.
+  const auto advance = [&](double t1) {
+    State next;
+    try {
+      next = fixed_step(t1);
+    } catch (const OutsideAtmosphere& e) {
+      end(StopReason::atmosphere, atmosphere_message(e));
+      return false;
+    }
+    r.evaluations += (o.method == Method::rk4) ? 4 : 1;
+    return accept(next, t1, true);
+  };
   for (long long k = 1; k <= n; ++k) {
     if (cancelled()) return end(StopReason::cancelled, cancel_message());
     // Times are k dt, not a running sum; the last step is shortened to end on the duration.
     const double t = (k == n) ? o.duration : static_cast<double>(k) * o.dt;
-    const double h = t - r.t;
-    State next;
-    try {
-      next = (o.method == Method::rk4) ? step_rk4(af, r.state, h, o.environment)
-                                       : step_euler(af, r.state, h, o.environment);
-    } catch (const OutsideAtmosphere& e) {
-      return end(StopReason::atmosphere, atmosphere_message(e));
-    }
-    r.evaluations += (o.method == Method::rk4) ? 4 : 1;
-    if (!accept(next, t, true)) return r;
+    // A breakpoint of the inputs inside the step splits it (the part up to it is a step of its
+    // own, not observed).
+    if (scheduled)
+      for (double b = next_breakpoint(*o.schedule, r.t); b < t;
+           b = next_breakpoint(*o.schedule, r.t))
+        if (!advance(b)) return r;
+    if (!advance(t)) return r;
     if (k % o.every == 0 || k == n) emit();
   }
   return r;

@@ -190,4 +190,17 @@ State with_sideslip(const TrimResult& t, double beta) {
   return x;
 }
 
+State with_bank(const State& x, double phi) {
+  // The wind x axis in earth axes, x_w,n = R_nb v_b / |v_b|; the new attitude
+  // R'_nb = R(phi about x_w,n) R_nb leaves v_b = R'_bn v_n as it was, since the rotation keeps
+  // v_n.
+  const double V = x.v_b.norm();
+  if (!(V > 0.0))
+    throw InputError("a bank about the wind axis needs an airspeed, found a state at rest");
+  const Vec3 x_w_n = x.q_nb.normalized() * (x.v_b / V);
+  State banked = x;
+  banked.q_nb = (Quat(Eigen::AngleAxisd(phi, x_w_n)) * x.q_nb.normalized()).normalized();
+  return banked;
+}
+
 }  // namespace airplane

@@ -14,6 +14,7 @@ add_executable(airplane_tests
   unit/csv_test.cpp
   unit/dynamics_test.cpp
   unit/initial_file_test.cpp
+  unit/inputs_test.cpp
   unit/integrate_test.cpp
   unit/json_test.cpp
   unit/lattice_convergence_test.cpp
@@ -40,6 +41,7 @@ add_executable(airplane_tests
   reference/avl_test.cpp
   reference/nesc_test.cpp
   reference/note_test.cpp
+  reference/pilot_inputs_test.cpp
 )
 # ${PROJECT_SOURCE_DIR}/src: the library's private headers (the aerodynamics' panel arrays).
 target_include_directories(airplane_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)

@@ -4,6 +4,9 @@
 
 #include <iostream>
 #include <memory>
+#include <optional>
+#include <span>
+#include <vector>
 
 #include "cli.hpp"
 #include "interrupt.hpp"
@@ -17,7 +20,10 @@ struct Options {
   ModelOptions model;
   double altitude_ft = default_altitude_ft;
   double sideslip_deg = 1.0;
+  std::optional<double> bank_deg;
+  bool sideslip_given = false;  // --sideslip-deg on the command line
   std::string initial;
+  std::string inputs;
   double dt = 0.01;
   double duration = 100.0;
   std::string integrator = "euler";
@@ -41,9 +47,20 @@ int run(const Options& o) {
   } catch (const InputError& e) {
     throw InputError(fmt::format("--{}", e.detail()));  // the message starts with the option
   }
-  const State x0 = o.initial.empty() ? with_sideslip(trim(m.airframe, o.altitude_ft * u::ft),
-                                                     o.sideslip_deg * u::deg)
-                                     : read_initial_file(o.initial);
+  // The pilot inputs, checked against the model's controls, on top of the base controls.
+  ControlSchedule schedule;
+  if (!o.inputs.empty()) schedule = compile_schedule(m.airframe, read_inputs_file(o.inputs));
+  f.schedule = &schedule;
+  // The start: the trim with a sideslip (the note's 1 deg; none for a bank release unless
+  // --sideslip-deg is given), banked about the wind axis when asked; or the --initial state.
+  const double sideslip_deg = (o.bank_deg && !o.sideslip_given) ? 0.0 : o.sideslip_deg;
+  State x0;
+  if (o.initial.empty()) {
+    x0 = with_sideslip(trim(m.airframe, o.altitude_ft * u::ft), sideslip_deg * u::deg);
+    if (o.bank_deg) x0 = with_bank(x0, *o.bank_deg * u::deg);
+  } else {
+    x0 = read_initial_file(o.initial);
+  }
   if (const auto bad = check_envelope(m.airframe, x0, 0.0, f)) {
     const std::string origin =
         o.initial.empty() ? fmt::format("--altitude-ft {}", o.altitude_ft) : o.initial;
@@ -58,10 +75,18 @@ int run(const Options& o) {
   std::unique_ptr<AtomicFile> file;
   if (!o.output.empty()) file = std::make_unique<AtomicFile>(o.output);
   std::ostream& out = file ? file->stream() : std::cout;
-  FlightCsvWriter csv(out);
+  // The control deflections beside the state, each row's as the flight applied them.
+  const std::size_t n_controls = m.airframe.controls.size();
+  const std::vector<std::string> extra = control_columns(m.airframe.controls);
+  std::vector<double> extra_row(n_controls);
+  const auto controls_row = [&](double t) {
+    control_row(controls_at(schedule, f.environment.controls, t), n_controls, extra_row);
+    return std::span<const double>(extra_row);
+  };
+  FlightCsvWriter csv(out, extra);
   long long rows = 0;
   const FlightResult r = fly(m.airframe, x0, f, [&](double t, const State& x) {
-    csv.row(t, x);
+    csv.row(t, x, controls_row(t));
     ++rows;
     // A full disk ends the flight at once, not after it has been flown to the end.
     if (!out)
@@ -82,7 +107,13 @@ int run(const Options& o) {
     const auto last = flight_row(r.t, r.state);
     Json final_row = Json::object();
     for (std::size_t i = 0; i < flight_columns.size(); ++i) final_row[flight_columns[i]] = last[i];
+    const auto last_controls = controls_row(r.t);
+    for (std::size_t i = 0; i < n_controls; ++i) final_row[extra[i]] = last_controls[i];
+    const bool from_trim = o.initial.empty();
     print_json({{"model", m.airframe.name},
+                {"inputs", o.inputs},
+                {"sideslip_deg", from_trim ? Json(sideslip_deg) : Json()},
+                {"bank_deg", from_trim && o.bank_deg ? Json(*o.bank_deg) : Json()},
                 {"integrator", to_string(f.method)},
                 {"dt_s", o.dt},
                 {"t_end_s", r.t},
@@ -122,13 +153,25 @@ void add_simulate(CLI::App& app, Registry& r) {
       "default: trim, 1 deg sideslip, 100 s, dt 0.01 s, the note's Euler scheme)");
   add_model_options(cmd, o->model);
   add_altitude_option(cmd, o->altitude_ft);
-  CLI::Option* sideslip =
-      cmd->add_option("--sideslip-deg", o->sideslip_deg, "initial sideslip, deg (default 1)")
+  CLI::Option* sideslip = cmd->add_option("--sideslip-deg", o->sideslip_deg,
+                                          "initial sideslip, deg (default 1; 0 with --bank-deg)")
+                              ->check(number_in(-90.0, 90.0, "deg"));
+  CLI::Option* bank =
+      cmd->add_option("--bank-deg", o->bank_deg,
+                      "start banked: the trim rotated by this angle, deg, about the wind axis "
+                      "(airspeed, alpha and sideslip unchanged) and released, the flight-test "
+                      "spiral check (15 ... 20 deg typical); without a sideslip unless "
+                      "--sideslip-deg is given")
           ->check(number_in(-90.0, 90.0, "deg"));
   cmd->add_option("--initial", o->initial,
                   "start from the state in this TOML file instead of trim + sideslip")
       ->check(CLI::ExistingFile)
-      ->excludes(sideslip);
+      ->excludes(sideslip)
+      ->excludes(bank);
+  cmd->add_option("--inputs", o->inputs,
+                  "pilot inputs: a TOML file of control time histories (steps, doublets, "
+                  "pulses, ramps, tables) added to the start's controls (docs/inputs.md)")
+      ->check(CLI::ExistingFile);
   cmd->add_option("--dt", o->dt, "time step, s (adaptive: output interval) (default 0.01)")
       ->check(number_above(0.0, true, "s"));
   cmd->add_option("--duration", o->duration, "flight time, s (default 100)")
@@ -146,7 +189,10 @@ void add_simulate(CLI::App& app, Registry& r) {
       ->check(number_above(0.0, true));
   cmd->add_option("--atol", o->atol, "dopri5 absolute tolerance (default 1e-9)")
       ->check(number_above(0.0, true));
-  r.add(cmd, [o] { return run(*o); });
+  r.add(cmd, [o, sideslip] {
+    o->sideslip_given = sideslip->count() > 0;
+    return run(*o);
+  });
 }
 
 }  // namespace airplane::cli

@@ -12,6 +12,7 @@
 
 #include "airplane/airframe.hpp"
 #include "airplane/dynamics.hpp"
+#include "airplane/inputs.hpp"
 #include "airplane/state.hpp"
 
 namespace airplane {
@@ -72,7 +73,13 @@ struct FlightOptions {
   /// and the calibrated-airspeed relation of the output is subsonic.
   double max_mach = 1.0;
   const std::atomic<bool>* cancel = nullptr;  ///< when set and true, stop at the next step
+  /// environment.controls are the base deflections (the trim's) the whole flight long.
   Environment environment;
+  /// When set (not owned: it must outlive the flight), pilot inputs added to
+  /// environment.controls at each stage's time; every step ends on each of the schedule's
+  /// breakpoints it would pass (fixed steps are split there, unobserved; adaptive steps are
+  /// cut to end on it), so the result does not depend on where the steps fall.
+  const ControlSchedule* schedule = nullptr;
 };
 
 /// Why a flight ended.

@@ -49,6 +49,13 @@ TrimResult trim(const Airframe& airframe, double altitude_m, const Environment& 
 /// attitude is unchanged. The note starts its flights with beta = 1 deg.
 State with_sideslip(const TrimResult& trim, double beta);
 
+/// `x` banked by `phi` (rad, positive: right wing down) about its wind x axis, the direction
+/// of its air velocity: the attitude turned by phi about R_nb v_b, with the body-axis velocity
+/// and rates as they are, so that airspeed, angle of attack and sideslip stay those of x and
+/// the flight path keeps its direction. The start of the flight-test spiral check (a trimmed
+/// airframe banked and released). Throws InputError when x has no airspeed (no wind axis).
+State with_bank(const State& x, double phi);
+
 /// Pitching moment coefficient about the CG, on the reference area and chord, at angle of
 /// attack alpha (rad) with no sideslip and no rotation.
 double pitching_moment_coefficient(const Airframe& airframe, double alpha);

@@ -42,19 +42,35 @@ std::array<double, flight_columns.size()> flight_row(double t, const State& x) {
           x.v_b.z() / ft_s};
 }
 
-FlightCsvWriter::FlightCsvWriter(std::ostream& out) : out_(out) {
+std::vector<std::string> control_columns(const std::vector<std::string>& controls) {
+  std::vector<std::string> out;
+  for (const std::string& c : controls) out.push_back("delta_" + c + "_deg");
+  return out;
+}
+
+void control_row(const Controls& controls, std::size_t count, std::span<double> out) {
+  for (std::size_t i = 0; i < count; ++i) out[i] = controls.deflection[i] / units::deg;
+}
+
+FlightCsvWriter::FlightCsvWriter(std::ostream& out, const std::vector<std::string>& extra_columns)
+    : out_(out) {
   std::string header;
   for (const char* c : flight_columns) header += (header.empty() ? "" : ",") + std::string(c);
+  for (const std::string& c : extra_columns) header += "," + csv_quote(c);
   out_ << header << '\n';
 }
 
-void FlightCsvWriter::row(double t, const State& x) {
+void FlightCsvWriter::row(double t, const State& x, std::span<const double> extra) {
   const auto values = flight_row(t, x);
   line_.clear();
   auto it = std::back_inserter(line_);
   for (std::size_t i = 0; i < values.size(); ++i) {
     if (i) line_ += ',';
     fmt::format_to(it, "{:.10g}", values[i]);
+  }
+  for (const double v : extra) {
+    line_ += ',';
+    fmt::format_to(it, "{:.10g}", v);
   }
   line_ += '\n';
   out_ << line_;

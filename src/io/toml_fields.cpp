@@ -249,6 +249,12 @@ std::optional<Vec3> Fields::optional_plain_vector(std::string_view key) {
   return out;
 }
 
+std::optional<Fields::UnitNode> Fields::optional_unit_node(std::string_view name, Dimension d) {
+  const auto key = find_unit_key(name, d);
+  if (!key) return std::nullopt;
+  return UnitNode{table_.get(key->first), key->first, key->second};
+}
+
 const toml::table* Fields::optional_table(std::string_view key) {
   const toml::node* n = get(key);
   if (!n) return nullptr;

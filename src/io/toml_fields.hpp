@@ -54,6 +54,18 @@ class Fields {
   std::optional<Vec3> optional_plain_vector(std::string_view key);
   /// Any node under `key` (marked as read), or nullptr.
   const toml::node* node(std::string_view key) { return get(key); }
+  /// The node of `<name>_<unit>` (marked as read), its key and the unit's SI factor, for
+  /// values of a shape the calls above do not read (an array of pairs); nullopt when absent.
+  struct UnitNode {
+    const toml::node* node;
+    std::string key;
+    double factor;
+  };
+  std::optional<UnitNode> optional_unit_node(std::string_view name, Dimension d);
+  /// The number node `n` holds (under `key`, for messages), checked to be finite.
+  double number(const toml::node& n, const std::string& key) const;
+  /// number(n) * factor, checked to be finite.
+  double si_number(const toml::node& n, const std::string& key, double factor) const;
   /// A sub-table (not yet read).
   const toml::table* optional_table(std::string_view key);
 
@@ -70,9 +82,6 @@ class Fields {
  private:
   // The key of a quantity, after checking the unit: {key, SI factor}, or nullopt.
   std::optional<std::pair<std::string, double>> find_unit_key(std::string_view name, Dimension d);
-  double number(const toml::node& n, const std::string& key) const;
-  // number(n) * factor, checked to be finite.
-  double si_number(const toml::node& n, const std::string& key, double factor) const;
   const toml::node* get(std::string_view key);
 
   const toml::table& table_;

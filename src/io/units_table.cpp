@@ -38,6 +38,7 @@ constexpr UnitEntry unit_table[] = {
     {Dimension::inertia, "kg_m2", 1.0},
     {Dimension::inertia, "lb_ft2", units::lb* units::ft2},
     {Dimension::inertia, "lb_in2", units::lb* units::inch* units::inch},
+    {Dimension::time, "s", 1.0},
 };
 
 }  // namespace
@@ -58,6 +59,8 @@ const char* dimension_name(Dimension d) {
       return "an angular rate";
     case Dimension::inertia:
       return "a moment of inertia";
+    case Dimension::time:
+      return "a time";
   }
   return "a quantity";
 }

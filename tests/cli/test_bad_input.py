@@ -1,7 +1,7 @@
 """Bad input, one file per case: every case exits with the expected status, says what the
 file's header expects, and writes nothing.
 
-Each file under tests/data/bad/{model,table,polar,initial,avl,avl-mass}/ starts with a comment line
+Each file under tests/data/bad/{model,table,polar,initial,inputs,avl,avl-mass}/ starts with a comment line
 
     # expect: STATUS "MESSAGE"
 
@@ -9,7 +9,8 @@ where MESSAGE must appear in stderr, with {file} standing for the file's path as
 (so that file:line:column is checked). An optional `# run: ARGS` line replaces the default
 command. Defaults: a model is flown (`simulate FILE -o OUT`); a table (an XFOIL polar) is
 named by `file =` (`polar =`) of a small model written next to OUT and flown; an initial state is flown from (`simulate --initial
-FILE -o OUT`); an AVL geometry file is flown (`simulate FILE.avl -o OUT`), an AVL mass file
+FILE -o OUT`); an inputs file is flown on cessna150-controls (`simulate cessna150-controls
+--inputs FILE -o OUT`); an AVL geometry file is flown (`simulate FILE.avl -o OUT`), an AVL mass file
 with a good geometry (`simulate tests/data/avl-models/rect-tail.avl --mass FILE -o OUT`).
 Nothing may appear in OUT's folder and stdout must stay empty.
 """
@@ -69,14 +70,14 @@ def header(path):
 
 
 def cases():
-    for kind in ["model", "table", "polar", "initial", "avl", "avl-mass"]:
+    for kind in ["model", "table", "polar", "initial", "inputs", "avl", "avl-mass"]:
         for path in sorted((BAD / kind).iterdir()):
             yield pytest.param(kind, path, id=f"{kind}/{path.name}")
 
 
 def test_every_kind_has_cases():
-    assert {p.values[0] for p in cases()} == {"model", "table", "polar", "initial", "avl",
-                                              "avl-mass"}
+    assert {p.values[0] for p in cases()} == {"model", "table", "polar", "initial", "inputs",
+                                              "avl", "avl-mass"}
     assert len(list(cases())) >= 80
 
 
@@ -97,6 +98,8 @@ def test_bad_input(kind, path, tmp_path):
         default = "simulate {model} -o {out}"
     elif kind == "initial":
         default = "simulate --initial {file} -o {out}"
+    elif kind == "inputs":
+        default = "simulate cessna150-controls --inputs {file} -o {out}"
     elif kind == "avl-mass":
         fields["avl"] = str(ROOT / "tests" / "data" / "avl-models" / "rect-tail.avl")
         default = "simulate {avl} --mass {file} -o {out}"

@@ -37,9 +37,11 @@ namespace airplane::test {
 namespace {
 
 long long allocations_of(const Airframe& af, const State& x0, Method m, long long steps,
-                         std::ostream* csv_out, const Environment& env = {}) {
+                         std::ostream* csv_out, const Environment& env = {},
+                         const ControlSchedule* schedule = nullptr) {
   FlightOptions o;
   o.environment = env;
+  o.schedule = schedule;
   o.method = m;
   o.dt = 0.01;
   o.duration = 0.01 * static_cast<double>(steps);
@@ -112,6 +114,36 @@ TEST(AllocationProperty, DeflectedControlsAllocateNothing) {
       const long long small = allocations_of(af, x0, m, 10, nullptr, env);
       EXPECT_EQ(allocations_of(af, x0, m, 1000, nullptr, env), small) << to_string(m);
     }
+  }
+}
+
+// Pilot inputs neither: the schedule is compiled before the flight, its evaluation at each
+// stage and the steps split at its breakpoints work on the stack. Inputs of every shape, with
+// breakpoints throughout the flight (the 10-step flight sees one of them).
+TEST(AllocationProperty, PilotInputsAllocateNothing) {
+  const Airframe af = bundled_airframe("cessna150-controls");
+  const State x0 = with_sideslip(trim(af, test_altitude_m), 1.0 * units::deg);
+  const ControlSchedule schedule = compile_schedule(af, parse_inputs(R"(
+[[input]]
+control = "elevator"
+type = "doublet"
+start_s = 0.055
+duration_s = 2.0
+amplitude_deg = 0.5
+[[input]]
+control = "aileron"
+type = "table"
+points_deg = [[0.0, 0.0], [3.005, 1.0], [3.005, -1.0], [6.0, 0.0], [8.0, 0.5]]
+[[input]]
+control = "rudder"
+type = "ramp"
+start_s = 1.0
+rate_deg_s = 0.1
+)",
+                                                                     "inputs.toml"));
+  for (Method m : {Method::euler, Method::rk4, Method::dopri5}) {
+    const long long small = allocations_of(af, x0, m, 10, nullptr, {}, &schedule);
+    EXPECT_EQ(allocations_of(af, x0, m, 1000, nullptr, {}, &schedule), small) << to_string(m);
   }
 }
 

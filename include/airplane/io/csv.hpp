@@ -6,8 +6,11 @@
 
 #include <array>
 #include <ostream>
+#include <span>
 #include <string>
+#include <vector>
 
+#include "airplane/controls.hpp"
 #include "airplane/state.hpp"
 
 namespace airplane {
@@ -28,12 +31,21 @@ std::array<double, flight_columns.size()> flight_row(double t, const State& x);
 /// a quote or a line break (RFC 4180).
 std::string csv_quote(const std::string& field);
 
+/// The columns of the control deflections, after flight_columns: "delta_<name>_deg" for each
+/// of `controls` (Airframe::controls), in their order.
+std::vector<std::string> control_columns(const std::vector<std::string>& controls);
+
+/// The values of control_columns() for `controls`: the first `count` deflections, deg, written
+/// into `out` (at least `count` long).
+void control_row(const Controls& controls, std::size_t count, std::span<double> out);
+
 /// Writes a flight history to a stream.
 class FlightCsvWriter {
  public:
-  /// Writes the header line at once.
-  explicit FlightCsvWriter(std::ostream& out);
-  void row(double t, const State& x);
+  /// Writes the header line at once: flight_columns, then `extra_columns`.
+  explicit FlightCsvWriter(std::ostream& out, const std::vector<std::string>& extra_columns = {});
+  /// One row: flight_row(t, x), then `extra` (one value per extra column).
+  void row(double t, const State& x, std::span<const double> extra = {});
 
  private:
   std::ostream& out_;
