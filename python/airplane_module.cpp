@@ -99,11 +99,15 @@ std::vector<InputSpec> inputs_of(const py::object& inputs) {
     }
   }
   if (text.empty()) return {};
+  // No lines in the messages: the text is the dicts'.
+  std::vector<InputSpec> specs;
   try {
-    return parse_inputs(text, "inputs");
+    specs = parse_inputs(text, "inputs");
   } catch (const InputError& e) {
-    throw InputError({"inputs"}, e.detail());  // no lines: the text is the dicts'
+    throw InputError({"inputs"}, e.detail());
   }
+  for (InputSpec& in : specs) in.where = in.control_where = {"inputs"};
+  return specs;
 }
 
 // ---- Finding the bundled models ----
@@ -334,6 +338,8 @@ class Model {
   const std::string& file() const { return spec_.where.file; }
   const std::string& description() const { return description_; }
   std::string aerodynamics() const { return to_string(spec_.aerodynamics); }
+  std::vector<std::string> controls() const { return compile(spec_).controls; }
+  bool has_propulsion() const { return !spec_.thrusts.empty(); }
 
   std::string repr() const { return fmt::format("<airplane.Model '{}' from '{}'>", name_, file()); }
 
@@ -346,6 +352,12 @@ class Model {
     const py::list surfaces = d["surfaces"];
     for (std::size_t i = 0; i < af.surfaces.size(); ++i)
       surfaces[i]["cp_from_cg_ft"] = to_numpy(Vec3(af.surfaces[i].cp_cg_b / u::ft));
+    const py::list thrust = d["thrust"];
+    for (std::size_t i = 0; i < af.thrusts.size(); ++i) {
+      thrust[i]["position_ft"] = to_numpy(Vec3((af.thrusts[i].r_cg_b + af.cg_datum) / u::ft));
+      thrust[i]["from_cg_ft"] = to_numpy(Vec3(af.thrusts[i].r_cg_b / u::ft));
+      thrust[i]["direction"] = to_numpy(af.thrusts[i].e_b);
+    }
     return d;
   }
 
@@ -384,9 +396,11 @@ class Model {
     // Fly without the GIL, keeping each column in a vector of its own: the state's, then the
     // controls' deflections as applied.
     const std::size_t n_state = flight_columns.size(), n_controls = af.controls.size();
-    const std::vector<std::string> control_names = control_columns(af.controls);
-    std::vector<std::vector<double>> columns(n_state + n_controls);
-    std::vector<double> deflections(n_controls);
+    const bool throttle = airplane::has_propulsion(af);
+    const std::vector<std::string> control_names = control_columns(af.controls, throttle);
+    const std::size_t n_extra = control_names.size();
+    std::vector<std::vector<double>> columns(n_state + n_extra);
+    std::vector<double> deflections(n_extra);
     FlightResult r;
     {
       py::gil_scoped_release unlocked;
@@ -399,14 +413,15 @@ class Model {
       r = fly(af, x0, f, [&](double t, const State& x) {
         const auto row = flight_row(t, x);
         for (std::size_t i = 0; i < row.size(); ++i) columns[i].push_back(row[i]);
-        control_row(controls_at(schedule, f.environment.controls, t), n_controls, deflections);
-        for (std::size_t i = 0; i < n_controls; ++i) columns[n_state + i].push_back(deflections[i]);
+        control_row(controls_at(schedule, f.environment.controls, t), n_controls, throttle,
+                    deflections);
+        for (std::size_t i = 0; i < n_extra; ++i) columns[n_state + i].push_back(deflections[i]);
       });
     }
     py::dict out;
     for (std::size_t i = 0; i < n_state; ++i)
       out[flight_columns[i]] = to_numpy(std::move(columns[i]));
-    for (std::size_t i = 0; i < n_controls; ++i)
+    for (std::size_t i = 0; i < n_extra; ++i)
       out[py::str(control_names[i])] = to_numpy(std::move(columns[n_state + i]));
     // A flight that stopped early keeps its history up to the stop, with a warning.
     if (!r.ok() && PyErr_WarnEx(PyExc_RuntimeWarning, r.message.c_str(), 1) != 0)
@@ -580,6 +595,12 @@ void define_module(py::module_& m) {
       .def_property_readonly("aerodynamics", &Model::aerodynamics,
                              "The aerodynamics model every call flies: 'strip' or "
                              "'vortex-lattice' (load(aero=...), else the file's).")
+      .def_property_readonly("controls", &Model::controls,
+                             "The names of the model's control surfaces (elevator, aileron, "
+                             "...), in the order of their declaration.")
+      .def_property_readonly("has_propulsion", &Model::has_propulsion,
+                             "Whether the model has thrust items ([[thrust]]): then its "
+                             "throttle (0 ... 1, power off by default) acts.")
       .def("__repr__", &Model::repr)
       .def("info", &Model::info, py::arg("dihedral_deg") = py::none(),
            "Mass properties and geometry, like `airplane info --json`.\n\n"
@@ -593,7 +614,9 @@ void define_module(py::module_& m) {
            "    model, file, weight_lb, mass_kg, cg_ft (NumPy array of 3, datum axes),\n"
            "    inertia_slug_ft2 (3x3 NumPy array about the CG, body axes), wing_area_ft2,\n"
            "    span_ft, dihedral_deg, htail_area_ft2, htail_arm_ft, fin_area_ft2, fin_arm_ft,\n"
-           "    panel_count, mass_count, surfaces (list of dicts).")
+           "    panel_count, mass_count, surfaces (list of dicts), controls (list of dicts:\n"
+           "    name, panels), thrust (list of dicts: name, position_ft and from_cg_ft and\n"
+           "    direction as NumPy arrays, static_thrust_lbf, zero_thrust_speed_kt).")
       .def("trim", &Model::trim, py::arg("altitude_ft") = default_altitude_ft,
            py::arg("dihedral_deg") = py::none(),
            "The steady, straight, wings-level power-off glide.\n\n"
@@ -648,7 +671,8 @@ void define_module(py::module_& m) {
            "    t_s, p_rad_s, q_rad_s, r_rad_s, phi_deg, theta_deg, psi_deg, alpha_deg,\n"
            "    beta_deg, tas_kt, cas_kt, altitude_ft, x_ft, y_ft, u_ft_s, v_ft_s, w_ft_s;\n"
            "    then, for a model with controls, delta_<name>_deg per control: the\n"
-           "    deflection applied (start value plus inputs).\n"
+           "    deflection applied (start value plus inputs), and `throttle` for a model\n"
+           "    with thrust items.\n"
            "    A flight that stops early (at the ground, say) returns the history up to the\n"
            "    stop and warns (RuntimeWarning) why.")
       .def("modes", &Model::modes, py::arg("dihedral_deg") = py::none(),

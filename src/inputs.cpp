@@ -122,17 +122,32 @@ ControlSchedule compile_schedule(const Airframe& af, const std::vector<InputSpec
   ControlSchedule s;
   for (std::size_t i = 0; i < inputs.size(); ++i) {
     const InputSpec& in = inputs[i];
+    if (in.control == throttle_name) {
+      if (!has_propulsion(af))
+        throw InputError(in.control_where,
+                         fmt::format("input {}: control: expected a control of the model, found "
+                                     "'throttle'; the model {} has no thrust items",
+                                     i + 1, af.name));
+      ControlSchedule::Channel c = channel_of(in);
+      c.control = ControlSchedule::throttle;
+      for (const Piece& p : c.pieces) s.breakpoints.push_back(p.t0);
+      s.channels.push_back(std::move(c));
+      s.has_throttle = true;
+      continue;
+    }
     const auto it = std::find(af.controls.begin(), af.controls.end(), in.control);
     if (it == af.controls.end())
       throw InputError(
           in.control_where,
           af.controls.empty()
               ? fmt::format("input {}: control: expected a control of the model, found '{}'; "
-                            "the model {} declares no controls",
-                            i + 1, in.control, af.name)
+                            "the model {} declares no controls{}",
+                            i + 1, in.control, af.name,
+                            has_propulsion(af) ? " (its thrust items' 'throttle' only)" : "")
               : fmt::format("input {}: control: expected one of the controls of the model {} "
-                            "({}), found '{}'",
-                            i + 1, af.name, fmt::join(af.controls, ", "), in.control));
+                            "({}{}), found '{}'",
+                            i + 1, af.name, fmt::join(af.controls, ", "),
+                            has_propulsion(af) ? ", throttle" : "", in.control));
     ControlSchedule::Channel c = channel_of(in);
     c.control = static_cast<int>(it - af.controls.begin());
     for (const Piece& p : c.pieces) s.breakpoints.push_back(p.t0);
@@ -153,8 +168,15 @@ double channel_value(const ControlSchedule::Channel& c, double t, double piece_t
 }
 
 void add_inputs(const ControlSchedule& s, double t, double piece_time, Controls& controls) {
-  for (const ControlSchedule::Channel& c : s.channels)
-    controls[c.control] += channel_value(c, t, piece_time);
+  for (const ControlSchedule::Channel& c : s.channels) {
+    const double v = channel_value(c, t, piece_time);
+    if (c.control == ControlSchedule::throttle)
+      controls.throttle += v;
+    else
+      controls[c.control] += v;
+  }
+  // Full power at most, and no negative thrust from a closed throttle.
+  if (s.has_throttle) controls.throttle = std::clamp(controls.throttle, 0.0, 1.0);
 }
 
 Controls controls_at(const ControlSchedule& s, const Controls& base, double t) {

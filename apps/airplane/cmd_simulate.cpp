@@ -77,10 +77,11 @@ int run(const Options& o) {
   std::ostream& out = file ? file->stream() : std::cout;
   // The control deflections beside the state, each row's as the flight applied them.
   const std::size_t n_controls = m.airframe.controls.size();
-  const std::vector<std::string> extra = control_columns(m.airframe.controls);
-  std::vector<double> extra_row(n_controls);
+  const bool throttle = has_propulsion(m.airframe);
+  const std::vector<std::string> extra = control_columns(m.airframe.controls, throttle);
+  std::vector<double> extra_row(extra.size());
   const auto controls_row = [&](double t) {
-    control_row(controls_at(schedule, f.environment.controls, t), n_controls, extra_row);
+    control_row(controls_at(schedule, f.environment.controls, t), n_controls, throttle, extra_row);
     return std::span<const double>(extra_row);
   };
   FlightCsvWriter csv(out, extra);
@@ -108,7 +109,7 @@ int run(const Options& o) {
     Json final_row = Json::object();
     for (std::size_t i = 0; i < flight_columns.size(); ++i) final_row[flight_columns[i]] = last[i];
     const auto last_controls = controls_row(r.t);
-    for (std::size_t i = 0; i < n_controls; ++i) final_row[extra[i]] = last_controls[i];
+    for (std::size_t i = 0; i < extra.size(); ++i) final_row[extra[i]] = last_controls[i];
     const bool from_trim = o.initial.empty();
     print_json({{"model", m.airframe.name},
                 {"inputs", o.inputs},

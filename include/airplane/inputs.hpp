@@ -34,10 +34,14 @@ enum class InputShape {
 };
 const char* to_string(InputShape s);
 
+/// The name that means the throttle of the thrust items (Controls::throttle), not a control.
+inline constexpr const char* throttle_name = "throttle";
+
 /// One input as written: a time history added to the named control. Values are radians of
-/// control deflection (the control's degrees as Controls holds them), times seconds.
+/// control deflection (the control's degrees as Controls holds them), or for the throttle
+/// fractions of full power; times seconds.
 struct InputSpec {
-  std::string control;  ///< one of Airframe::controls
+  std::string control;  ///< one of Airframe::controls, or throttle_name
   InputShape shape = InputShape::step;
   double start = 0.0;      ///< s (step, doublet, pulse, ramp)
   double duration = 0.0;   ///< s (doublet: both halves; pulse; ramp: may be +infinity)
@@ -60,14 +64,17 @@ struct ControlSchedule {
     double value;  ///< rad, at t0 (after a jump there)
     double slope;  ///< rad/s
   };
+  /// Channel::control of the throttle.
+  static constexpr int throttle = -1;
   struct Channel {
-    int control = 0;            ///< index into Airframe::controls
+    int control = 0;            ///< index into Airframe::controls, or `throttle`
     double before = 0.0;        ///< rad, before the first piece
     std::vector<Piece> pieces;  ///< by increasing t0
   };
   std::vector<Channel> channels;
   /// Every piece's t0, sorted, each once, s.
   std::vector<double> breakpoints;
+  bool has_throttle = false;  ///< whether a channel is the throttle
   bool empty() const { return channels.empty(); }
 };
 
@@ -77,7 +84,8 @@ struct ControlSchedule {
 ControlSchedule::Channel channel_of(const InputSpec& input);
 
 /// Compiles `inputs` against the controls of `airframe`. Throws InputError at an input's
-/// control_where when its control is not one of the airframe's, listing them.
+/// control_where when its control is not one of the airframe's, listing them, or is the
+/// throttle of an airframe without thrust items.
 ControlSchedule compile_schedule(const Airframe& airframe, const std::vector<InputSpec>& inputs);
 
 /// The value of one channel at time t, rad. Its piece is the one in force at `piece_time`
@@ -87,7 +95,8 @@ ControlSchedule compile_schedule(const Airframe& airframe, const std::vector<Inp
 double channel_value(const ControlSchedule::Channel& channel, double t, double piece_time);
 
 /// Adds every input at time t to `controls`, its piece taken at `piece_time`
-/// (channel_value()). Allocates nothing.
+/// (channel_value()); with inputs on the throttle, the throttle (its value in `controls` plus
+/// theirs) is then held within 0 ... 1. Allocates nothing.
 void add_inputs(const ControlSchedule& schedule, double t, double piece_time, Controls& controls);
 
 /// `base` plus every input at time t (at a jump, the value after it).

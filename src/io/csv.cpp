@@ -42,14 +42,17 @@ std::array<double, flight_columns.size()> flight_row(double t, const State& x) {
           x.v_b.z() / ft_s};
 }
 
-std::vector<std::string> control_columns(const std::vector<std::string>& controls) {
+std::vector<std::string> control_columns(const std::vector<std::string>& controls, bool throttle) {
   std::vector<std::string> out;
   for (const std::string& c : controls) out.push_back("delta_" + c + "_deg");
+  if (throttle) out.emplace_back("throttle");
   return out;
 }
 
-void control_row(const Controls& controls, std::size_t count, std::span<double> out) {
+void control_row(const Controls& controls, std::size_t count, bool throttle,
+                 std::span<double> out) {
   for (std::size_t i = 0; i < count; ++i) out[i] = controls.deflection[i] / units::deg;
+  if (throttle) out[count] = controls.throttle;
 }
 
 FlightCsvWriter::FlightCsvWriter(std::ostream& out, const std::vector<std::string>& extra_columns)

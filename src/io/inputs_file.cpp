@@ -21,6 +21,9 @@ const io::Range deflection = io::within_deg(90.0);
 const io::Range any_rate{-std::numeric_limits<double>::infinity(),
                          std::numeric_limits<double>::infinity(), false, "finite"};
 
+// The throttle's inputs, fractions of full power.
+const io::Range throttle_change{-1.0, 1.0, false, "within -1 ... 1 (of full power)"};
+
 const std::vector<std::string> shapes = {"step", "doublet", "pulse", "ramp", "table"};
 
 InputShape shape_of(const std::string& name) {
@@ -51,12 +54,18 @@ std::optional<double> length_of(Fields& f, double start, bool with_end) {
 }
 
 // The table's [time, value] points: times in s (>= 0, not decreasing, at most two alike),
-// values in the key's unit.
-std::vector<std::pair<double, double>> read_points(Fields& f) {
-  const auto pn = f.optional_unit_node("points", Dimension::angle);
+// values in the key's unit (the throttle's: fractions, `points` without a unit).
+std::vector<std::pair<double, double>> read_points(Fields& f, bool throttle) {
+  const io::Range& deflection_range = throttle ? throttle_change : deflection;
+  std::optional<Fields::UnitNode> pn;
+  if (!throttle) {
+    pn = f.optional_unit_node("points", Dimension::angle);
+  } else if (const toml::node* n = f.node("points")) {
+    pn = Fields::UnitNode{n, "points", 1.0};
+  }
   if (!pn)
     f.fail(fmt::format("missing key {} (an array of [time_s, value] pairs)",
-                       keys_of(Dimension::angle, "points")));
+                       throttle ? "points" : keys_of(Dimension::angle, "points")));
   const toml::array* a = pn->node->as_array();
   if (!a || a->size() < 2)
     f.fail(*pn->node, pn->key,
@@ -72,9 +81,9 @@ std::vector<std::pair<double, double>> read_points(Fields& f) {
     const double t = f.number(*p->get(0), key);
     const double v = f.si_number(*p->get(1), key, pn->factor);
     if (t < 0.0) f.fail(*p->get(0), key, fmt::format("expected a time >= 0 s, found {}", t));
-    if (!deflection.contains(v))
+    if (!deflection_range.contains(v))
       f.fail(*p->get(1), key,
-             fmt::format("expected a value {}, found {}", deflection.phrase,
+             fmt::format("expected a value {}, found {}", deflection_range.phrase,
                          *p->get(1)->value<double>()));
     if (i > 0 && t < points.back().first)
       f.fail(*p->get(0), key,
@@ -104,7 +113,26 @@ InputSpec read_input(const toml::table& t, const std::string& file, std::size_t 
         "missing key 'type' (expected \"step\", \"doublet\", \"pulse\", \"ramp\" or "
         "\"table\")");
   in.shape = shape_of(f.choice("type", shapes, "step"));
-  const auto amplitude = [&] { return f.quantity("amplitude", Dimension::angle, deflection); };
+  // The values: a control's in an angle's units, the throttle's as fractions without a unit.
+  const bool throttle = in.control == throttle_name;
+  const io::Range& range = throttle ? throttle_change : deflection;
+  const auto value_keys = [&](const char* name) {
+    return throttle ? std::string(name) : keys_of(Dimension::angle, name);
+  };
+  const auto rate_keys = [&] {
+    return throttle ? std::string("rate_per_s") : keys_of(Dimension::angular_rate, "rate");
+  };
+  const auto optional_value = [&](const char* name) {
+    return throttle ? f.optional_number(name, range)
+                    : f.optional_quantity(name, Dimension::angle, range);
+  };
+  const auto amplitude = [&] {
+    const auto v = optional_value("amplitude");
+    if (!v)
+      f.fail(fmt::format("missing key {} ({})", value_keys("amplitude"),
+                         throttle ? "a fraction of full power" : "an angle"));
+    return *v;
+  };
   if (in.shape != InputShape::table)
     in.start = f.quantity("start", Dimension::time, io::non_negative());
   switch (in.shape) {
@@ -136,20 +164,18 @@ InputSpec read_input(const toml::table& t, const std::string& file, std::size_t 
     }
     case InputShape::ramp: {
       // From `from` at the start to `to` at the end, or at `rate` (for ever, without an end).
-      in.from = f.optional_quantity("from", Dimension::angle, deflection).value_or(0.0);
-      const auto to = f.optional_quantity("to", Dimension::angle, deflection);
-      const auto rate = f.optional_quantity("rate", Dimension::angular_rate, any_rate);
+      in.from = optional_value("from").value_or(0.0);
+      const auto to = optional_value("to");
+      const auto rate = throttle ? f.optional_number("rate_per_s", any_rate)
+                                 : f.optional_quantity("rate", Dimension::angular_rate, any_rate);
       const auto length = length_of(f, in.start, true);
-      if (to && rate)
-        f.fail(fmt::format("give {} or {}, not both", keys_of(Dimension::angle, "to"),
-                           keys_of(Dimension::angular_rate, "rate")));
+      if (to && rate) f.fail(fmt::format("give {} or {}, not both", value_keys("to"), rate_keys()));
       if (!to && !rate)
         f.fail(fmt::format("missing key {} (the value at the end) or {} (the rate)",
-                           keys_of(Dimension::angle, "to"),
-                           keys_of(Dimension::angular_rate, "rate")));
+                           value_keys("to"), rate_keys()));
       if (to && !length)
         f.fail(fmt::format("missing key end_s or duration_s (a time: when the ramp reaches {})",
-                           keys_of(Dimension::angle, "to")));
+                           value_keys("to")));
       in.duration = length ? *length : std::numeric_limits<double>::infinity();
       if (to) {
         in.to = *to;
@@ -157,14 +183,17 @@ InputSpec read_input(const toml::table& t, const std::string& file, std::size_t 
       } else {
         in.rate = *rate;
         in.to = length ? in.from + in.rate * in.duration : in.from;
-        if (length && !deflection.contains(in.to))
-          f.fail(fmt::format("expected a ramp that ends {}, found one that ends at {} deg",
-                             deflection.phrase, in.to / units::deg));
+        if (length && !range.contains(in.to))
+          f.fail(throttle
+                     ? fmt::format("expected a ramp that ends {}, found one that ends at {}",
+                                   range.phrase, in.to)
+                     : fmt::format("expected a ramp that ends {}, found one that ends at {} deg",
+                                   range.phrase, in.to / units::deg));
       }
       break;
     }
     case InputShape::table:
-      in.points = read_points(f);
+      in.points = read_points(f, throttle);
       break;
   }
   f.finish();

@@ -126,6 +126,44 @@ def test_simulate_rows_equal_the_cli_csv(model):
             assert h[k][i] == pytest.approx(float(rows[i][k]), rel=1e-8, abs=1e-12), (i, k)
 
 
+def test_simulate_with_pilot_inputs_and_a_bank_release():
+    m = airplane.load("cessna150-controls")
+    doublet = ROOT / "examples" / "elevator-doublet.toml"
+    opts = dict(sideslip_deg=0, duration=3, integrator="rk4")
+    from_file = m.simulate(inputs=doublet, **opts)
+    assert list(from_file)[-4:] == ["delta_aileron_deg", "delta_elevator_deg",
+                                    "delta_rudder_deg", "throttle"]
+    e = from_file["delta_elevator_deg"]
+    assert e[99] == 0.0 and e[100] == 2.0 and e[150] == -2.0 and e[200] == 0.0
+    # The same doublet built in Python, as the file's keys.
+    built = m.simulate(inputs=[{"control": "elevator", "type": "doublet", "start_s": 1.0,
+                                "duration_s": 1.0, "amplitude_deg": 2.0}], **opts)
+    for k in from_file:
+        assert np.array_equal(from_file[k], built[k]), k
+    # The rows equal the command line's.
+    p = subprocess.run([BIN, "simulate", "cessna150-controls", "--sideslip-deg", "0",
+                        "--duration", "3", "--integrator", "rk4", "--inputs", str(doublet)],
+                       capture_output=True, text=True, check=True)
+    rows = list(csv.DictReader(io.StringIO(p.stdout)))
+    assert list(rows[0]) == list(from_file)
+    for i in [0, 100, 150, 300]:
+        for k in rows[0]:
+            assert from_file[k][i] == pytest.approx(float(rows[i][k]), rel=1e-8, abs=1e-12)
+    with pytest.raises(airplane.InputError, match=r"inputs: input 1: control: expected one of "
+                       r"the controls of the model cessna150-controls \(aileron, elevator, "
+                       r"rudder, throttle\), found 'elevatr'"):
+        m.simulate(inputs=[{"control": "elevatr", "type": "step", "start_s": 1,
+                            "amplitude_deg": 1}], **opts)
+    with pytest.raises(airplane.InputError, match="input 1: unknown key 'start'"):
+        m.simulate(inputs=[{"control": "elevator", "type": "step", "start": 1,
+                            "start_s": 1, "amplitude_deg": 1}], **opts)
+    # The bank release: the spiral diverges without dihedral and converges with 8 deg.
+    phi0 = m.simulate(dihedral_deg=0, bank_deg=15, duration=60, integrator="rk4")["phi_deg"]
+    phi8 = m.simulate(dihedral_deg=8, bank_deg=15, duration=60, integrator="rk4")["phi_deg"]
+    assert phi0[0] == pytest.approx(15.0, abs=0.03) and phi8[0] == pytest.approx(15.0, abs=0.03)
+    assert phi0[-1] > 30 and 0 < phi8[-1] < 10.5
+
+
 def test_simulate_integrators_and_options(model):
     euler = model.simulate(duration=10, every=10)
     rk4 = model.simulate(duration=10, every=10, integrator="rk4")
@@ -257,6 +295,23 @@ def test_info_matches_the_cli(model):
     assert np.allclose(i["inertia_slug_ft2"], i["inertia_slug_ft2"].T)
     assert i["weight_lb"] == pytest.approx(1600.0) and i["panel_count"] == 12
     assert model.info(dihedral_deg=5)["dihedral_deg"] == pytest.approx(5.0)
+
+
+def test_controls_and_thrust_are_visible():
+    glider = airplane.load()
+    assert glider.controls == [] and not glider.has_propulsion
+    assert glider.info()["thrust"] == []
+    m = airplane.load("cessna150-controls")
+    assert m.controls == ["aileron", "elevator", "rudder"]
+    assert m.has_propulsion
+    (t,) = m.info()["thrust"]
+    (cli,) = cli_json("info", "cessna150-controls")["thrust"]
+    assert t["name"] == cli["name"] == "propeller"
+    for k in ["position_ft", "from_cg_ft", "direction"]:
+        assert isinstance(t[k], np.ndarray) and t[k].shape == (3,)
+        assert np.allclose(t[k], cli[k], rtol=1e-12, atol=1e-12), k
+    assert t["static_thrust_lbf"] == pytest.approx(cli["static_thrust_lbf"], rel=1e-12)
+    assert t["zero_thrust_speed_kt"] == pytest.approx(cli["zero_thrust_speed_kt"], rel=1e-12)
 
 
 BARE = """

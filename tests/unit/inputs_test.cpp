@@ -233,11 +233,66 @@ amplitude_deg = 1.0
 )";
   EXPECT_THAT(input_error_of([&] { schedule_of(text); }),
               HasSubstr("inputs.toml:9:11: input 2: control: expected one of the controls of the "
-                        "model cessna150-controls (aileron, elevator, rudder), found 'elevatr'"));
+                        "model cessna150-controls (aileron, elevator, rudder, throttle), found 'elevatr'"));
   const Airframe plain = bundled_airframe("cessna150");
   EXPECT_THAT(input_error_of([&] { compile_schedule(plain, parse_inputs(text, "inputs.toml")); }),
               HasSubstr("inputs.toml:3:11: input 1: control: expected a control of the model, "
                         "found 'elevator'; the model cessna150 declares no controls"));
+}
+
+TEST(Inputs, TheThrottleInFractionsOfFullPowerHeldWithinZeroAndOne) {
+  const auto s = schedule_of(R"(
+[[input]]
+control = "throttle"
+type = "ramp"
+start_s = 1.0
+duration_s = 2.0
+from = 0.0
+to = 0.8
+
+[[input]]
+control = "throttle"
+type = "step"
+start_s = 2.0
+amplitude = 0.5
+)");
+  EXPECT_TRUE(s.has_throttle);
+  EXPECT_EQ(controls_at(s, Controls{}, 0.5).throttle, 0.0);
+  EXPECT_TRUE(near(controls_at(s, Controls{}, 1.5).throttle, 0.2, 1e-14));
+  EXPECT_TRUE(near(controls_at(s, Controls{}, 2.0).throttle, 0.9, 1e-14));
+  EXPECT_EQ(controls_at(s, Controls{}, 2.5).throttle, 1.0);  // 0.6 + 0.5, held at full power
+  Controls base;
+  base.throttle = 0.3;
+  const auto down = schedule_of(R"(
+[[input]]
+control = "throttle"
+type = "step"
+start_s = 1.0
+amplitude = -0.5
+)");
+  EXPECT_EQ(controls_at(down, base, 0.0).throttle, 0.3);
+  EXPECT_EQ(controls_at(down, base, 1.0).throttle, 0.0);  // closed, not negative
+  EXPECT_THAT(input_error_of([&] {
+                compile_schedule(bundled_airframe("cessna150"),
+                                 parse_inputs("[[input]]\ncontrol = \"throttle\"\ntype = "
+                                              "\"step\"\nstart_s = 1\namplitude = 0.1\n",
+                                              "i.toml"));
+              }),
+              HasSubstr("i.toml:2:11: input 1: control: expected a control of the model, found "
+                        "'throttle'; the model cessna150 has no thrust items"));
+  EXPECT_THAT(input_error_of([&] {
+                parse_inputs("[[input]]\ncontrol = \"throttle\"\ntype = \"step\"\nstart_s = "
+                             "1\namplitude_deg = 0.1\n",
+                             "i.toml");
+              }),
+              HasSubstr("input 1: missing key amplitude (a fraction of full power)"));
+  EXPECT_THAT(input_error_of([&] {
+                parse_inputs("[[input]]\ncontrol = \"throttle\"\ntype = \"step\"\nstart_s = "
+                             "1\namplitude = 2\n",
+                             "i.toml");
+              }),
+              HasSubstr("i.toml:5:13: input 1: amplitude: expected a value within -1 ... 1 (of "
+                        "full power), found 2"));
 }
 
 TEST(InputsFile, ReadsEveryShapeInFileUnits) {

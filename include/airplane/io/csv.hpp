@@ -31,13 +31,14 @@ std::array<double, flight_columns.size()> flight_row(double t, const State& x);
 /// a quote or a line break (RFC 4180).
 std::string csv_quote(const std::string& field);
 
-/// The columns of the control deflections, after flight_columns: "delta_<name>_deg" for each
-/// of `controls` (Airframe::controls), in their order.
-std::vector<std::string> control_columns(const std::vector<std::string>& controls);
+/// The columns of the controls, after flight_columns: "delta_<name>_deg" for each of
+/// `controls` (Airframe::controls), in their order, then "throttle" (0 ... 1) when `throttle`
+/// (an airframe with thrust items).
+std::vector<std::string> control_columns(const std::vector<std::string>& controls, bool throttle);
 
-/// The values of control_columns() for `controls`: the first `count` deflections, deg, written
-/// into `out` (at least `count` long).
-void control_row(const Controls& controls, std::size_t count, std::span<double> out);
+/// The values of control_columns() for `controls`: the first `count` deflections, deg, then
+/// the throttle when `throttle`, written into `out` (count + throttle long).
+void control_row(const Controls& controls, std::size_t count, bool throttle, std::span<double> out);
 
 /// Writes a flight history to a stream.
 class FlightCsvWriter {
