@@ -198,7 +198,7 @@ def test_simulate_bank_release_shows_the_spiral():
     assert rows[0]["phi_deg"] == pytest.approx(15.0, abs=0.03)
     assert rows[0]["alpha_deg"] == pytest.approx(trim["alpha_deg"], abs=1e-9)
     assert rows[0]["beta_deg"] == pytest.approx(0.0, abs=1e-12)
-    assert rows[0]["tas_kt"] == pytest.approx(trim["tas_kt"], rel=1e-12)
+    assert rows[0]["tas_kt"] == pytest.approx(trim["tas_kt"], rel=1e-9)  # CSV: 10 digits
     both = read_csv(run("simulate", "cessna150-controls", "--bank-deg", 15, "--sideslip-deg", 1,
                         "--duration", 0).stdout)
     assert both[0]["beta_deg"] == pytest.approx(1.0, abs=1e-9)

@@ -154,7 +154,8 @@ def test_simulate_with_pilot_inputs_and_a_bank_release():
                        r"rudder, throttle\), found 'elevatr'"):
         m.simulate(inputs=[{"control": "elevatr", "type": "step", "start_s": 1,
                             "amplitude_deg": 1}], **opts)
-    with pytest.raises(airplane.InputError, match="input 1: unknown key 'start'"):
+    with pytest.raises(airplane.InputError, match=r"inputs: input 1: start: the key has no "
+                       r"unit: expected a time \(write e.g. start_s\)"):
         m.simulate(inputs=[{"control": "elevator", "type": "step", "start": 1,
                             "start_s": 1, "amplitude_deg": 1}], **opts)
     # The bank release: the spiral diverges without dihedral and converges with 8 deg.
