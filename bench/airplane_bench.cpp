@@ -139,7 +139,9 @@ BENCHMARK(BM_Flight100sRk4)->Unit(benchmark::kMillisecond);
 
 // The same flight of cessna150-controls with pilot inputs: an elevator doublet, an aileron
 // table and a rudder ramp (seven breakpoints, three channels evaluated at every stage), against
-// the same model's flight without them.
+// the same model's flight without them (0) and without them but with the ramp's final 0.5 deg
+// of rudder held throughout (2): the deflected controls' aerodynamics cost more than the
+// schedule.
 void BM_Flight100sRk4Inputs(benchmark::State& st) {
   static const Airframe af = compile(read_model(resolve_model("cessna150-controls")));
   const State x0 = start(af);
@@ -161,14 +163,16 @@ start_s = 20.0
 end_s = 30.0
 to_deg = 0.5
 )",
-                                                                    "bench.toml"));
+                                                                     "bench.toml"));
   FlightOptions o;
   o.method = Method::rk4;
   o.every = 1000000;
-  if (st.range(0)) o.schedule = &schedule;
+  if (st.range(0) == 1) o.schedule = &schedule;
+  if (st.range(0) == 2)
+    o.environment.controls = controls_from_degrees(af.controls, {{"rudder", 0.5}});
   for (auto _ : st) benchmark::DoNotOptimize(fly(af, x0, o));
 }
-BENCHMARK(BM_Flight100sRk4Inputs)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Flight100sRk4Inputs)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
 // The Table A1 workload: the note's scheme at dt = 1e-4 s for 100 s (a million steps).
 void BM_TableA1Workload(benchmark::State& st) {
