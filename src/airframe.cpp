@@ -669,7 +669,7 @@ Airframe compile(const AirframeSpec& spec, SimdVariant simd) {
   Geometry g{af, {}, {}, {}, {}};
   for (const PointMassSpec& m : spec.masses) {
     // The item's own tensor, checked again here: an edit may have changed one of its numbers.
-    if (const std::string fault = inertia_fault(m.inertia); !fault.empty())
+    if (const std::string fault = inertia_fault(m.inertia, !m.inertia_as_given); !fault.empty())
       throw InputError(best(m.inertia_where, m.where),
                        fmt::format("mass '{}': inertia: {}", m.name, fault));
     g.add_mass(m.mass, m.position, m.name, m.inertia);
@@ -698,6 +698,14 @@ Airframe compile(const AirframeSpec& spec, SimdVariant simd) {
     af.mass_names.push_back("nominal (no masses given)");
     af.no_mass = spec.no_mass;
   }
+  for (const auto& [value, what] : {std::pair{spec.environment.gravity, "gravity, m/s^2"},
+                                    std::pair{spec.environment.density, "density, kg/m^3"}})
+    if (value && !(*value > 0.0 && std::isfinite(*value)))
+      throw InputError(spec.environment.where,
+                       fmt::format("environment: {}: expected a finite number > 0, found {}",
+                                   what, *value));
+  if (spec.environment.gravity) af.gravity = *spec.environment.gravity;
+  af.density = spec.environment.density;
   const MassProperties mp = checked_mass_properties(g.masses, spec.where);
   move_origin_to_cg(af, std::move(g.masses), mp);
   set_reference_dimensions(af, g);

@@ -21,12 +21,13 @@ namespace {
   return R;
 }
 
-// The air density the panels see: none without panels, env.density when set, else the
-// standard atmosphere's at the CG's altitude.
-[[gnu::always_inline]] inline double air_density(const Airframe& af, const State& x,
-                                                 const Environment& env) {
+// The air density the panels see: none without panels, else air_density() at the CG's
+// altitude.
+[[gnu::always_inline]] inline double panel_density(const Airframe& af, const State& x,
+                                                   const Environment& env) {
   if (af.panels.empty()) return 0.0;
-  return env.density ? *env.density : standard_density(altitude(x));
+  if (env.density) return *env.density;
+  return af.density ? *af.density : standard_density(altitude(x));
 }
 
 // Gravity acts along earth +z; in body axes it is R_nb^T (0, 0, g), g times R_nb's last row.
@@ -40,7 +41,7 @@ namespace {
 [[gnu::always_inline]] inline StateDerivative derivative_body(const Airframe& af, const State& x,
                                                               const Environment& env) {
   const Mat3 R_nb = rotation_of(x.q_nb);
-  const Wrench aero = af.aero(af, x.v_b, x.omega_b, air_density(af, x, env), env.controls);
+  const Wrench aero = af.aero(af, x.v_b, x.omega_b, panel_density(af, x, env), env.controls);
   StateDerivative d{Vec3(), Quat(), Vec3(), Vec3()};  // every member is set below
   // Kinematics: position in earth axes.
   d.p_dot_n = R_nb * x.v_b;
@@ -49,7 +50,7 @@ namespace {
   d.q_dot_nb.coeffs() = 0.5 * (x.q_nb * omega_q).coeffs();
   // Newton in the rotating body axes: m (dv/dt + omega x v) = F + m g.
   d.v_dot_b =
-      af.inverse_mass * aero.F_b + gravity_in_body_axes(R_nb, env.g) - x.omega_b.cross(x.v_b);
+      af.inverse_mass * aero.F_b + gravity_in_body_axes(R_nb, gravity(af, env)) - x.omega_b.cross(x.v_b);
   // Euler's rigid-body equation: I domega/dt + omega x (I omega) = M.
   d.omega_dot_b = af.inertia_inv_b * (aero.M_b - x.omega_b.cross(af.inertia_b * x.omega_b));
   return d;
@@ -74,6 +75,11 @@ __attribute__((target("arch=x86-64-v4"))) StateDerivative derivative_avx512(
 
 }  // namespace
 
+double air_density(const Airframe& af, const Environment& env, double altitude_m) {
+  if (env.density) return *env.density;
+  return af.density ? *af.density : standard_density(altitude_m);
+}
+
 // The build of the equations for the instruction set the airframe's kernels were chosen for
 // (compile() has checked that the processor runs it).
 StateDerivative derivative(const Airframe& af, const State& x, const Environment& env) {
@@ -91,8 +97,8 @@ StateDerivative derivative(const Airframe& af, const State& x, const Environment
 }
 
 Wrench total_wrench(const Airframe& af, const State& x, const Environment& env) {
-  const Wrench aero = aero_wrench(af, x.v_b, x.omega_b, air_density(af, x, env), env.controls);
-  return {aero.F_b + af.mass * gravity_in_body_axes(rotation_of(x.q_nb), env.g), aero.M_b};
+  const Wrench aero = aero_wrench(af, x.v_b, x.omega_b, panel_density(af, x, env), env.controls);
+  return {aero.F_b + af.mass * gravity_in_body_axes(rotation_of(x.q_nb), gravity(af, env)), aero.M_b};
 }
 
 }  // namespace airplane

@@ -30,7 +30,7 @@ Linearization linearize(const Airframe& airframe, const State& reference,
                         const Environment& environment) {
   Linearization lin;
   lin.reference = reference;
-  lin.density = environment.density ? *environment.density : standard_density(altitude(reference));
+  lin.density = air_density(airframe, environment, altitude(reference));
   Environment env = environment;
   env.density = lin.density;
   const double speed = std::max(reference.v_b.norm(), 1.0);

@@ -52,7 +52,7 @@ InertiaComponents inertia_components(const Mat3& i) {
           -0.5 * (i(1, 2) + i(2, 1))};
 }
 
-std::string inertia_fault(const Mat3& inertia) {
+std::string inertia_fault(const Mat3& inertia, bool triangle) {
   if (!inertia.allFinite()) return "expected finite numbers, found a tensor that is not";
   const Eigen::SelfAdjointEigenSolver<Mat3> eig(inertia, Eigen::EigenvaluesOnly);
   const Vec3 p = eig.eigenvalues();  // ascending
@@ -64,7 +64,7 @@ std::string inertia_fault(const Mat3& inertia) {
         "expected a positive semi-definite tensor (a body's principal moments "
         "are >= 0), found {}",
         moments);
-  if (p(2) > p(0) + p(1) + tol)
+  if (triangle && p(2) > p(0) + p(1) + tol)
     return fmt::format(
         "expected principal moments that obey the triangle inequality I3 <= "
         "I1 + I2 (no body has a moment larger than the sum of the other two), "

@@ -49,12 +49,13 @@ TrimResult trim(const Airframe& af, double altitude_m, const Environment& env) {
     throw RuntimeFailure(
         "cannot trim: the model has no aerodynamic panels, so a bare body has "
         "no glide (it can still be flown ballistically with --initial)");
-  if (!(env.g > 0.0 && std::isfinite(env.g)))
-    throw RuntimeFailure(fmt::format("cannot trim a glide in gravity g = {} m/s^2", env.g));
-  const double rho = env.density ? *env.density : standard_density(altitude_m);
+  const double g = gravity(af, env);
+  if (!(g > 0.0 && std::isfinite(g)))
+    throw RuntimeFailure(fmt::format("cannot trim a glide in gravity g = {} m/s^2", g));
+  const double rho = air_density(af, env, altitude_m);
   if (!(rho > 0.0 && std::isfinite(rho)))
     throw RuntimeFailure(fmt::format("cannot trim in air of density {} kg/m^3", rho));
-  const double W = af.mass * env.g;
+  const double W = af.mass * g;
 
   // 1. Angle of attack: scan Cm over +-89 deg in steps of 0.25 deg for sign changes, refine
   // each by Brent. The scan runs outwards from 0 deg, both ways, and stops once the stable,

@@ -57,6 +57,10 @@ int run(const ModelOptions& o) {
              af.mass, af.masses.size(), af.panels.size());
   if (!af.no_mass.empty())
     fmt::print("  no masses         {}; the weight above is a nominal stand-in\n", af.no_mass);
+  if (af.gravity != u::g0 || af.density)
+    fmt::print("  environment       g {:.5g} m/s^2, {}\n", af.gravity,
+               af.density ? fmt::format("air of {:.5g} kg/m^3 at every altitude", *af.density)
+                          : std::string("the standard atmosphere"));
   fmt::print("  CG (datum axes)   x {:.3f}, y {:.3f}, z {:.3f} ft\n", cg.x(), cg.y(), cg.z());
   fmt::print("  inertia about CG  slug ft^2, body axes\n");
   for (int i = 0; i < 3; ++i)

@@ -9,6 +9,7 @@
 
 #include <array>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,7 @@
 #include "airplane/mass.hpp"
 #include "airplane/math.hpp"
 #include "airplane/simd.hpp"
+#include "airplane/units.hpp"
 #include "airplane/spec.hpp"
 #include "airplane/vortex_lattice.hpp"
 
@@ -82,6 +84,12 @@ struct Airframe {
   /// Why the airframe cannot fly (AirframeSpec::no_mass: its masses are a nominal stand-in);
   /// empty when it can. trim() and simulate() throw InputError with this reason.
   std::string no_mass;
+  /// The gravity the model flies in unless the Environment says otherwise, m/s^2 (an AVL mass
+  /// file's g; AirframeSpec::environment).
+  double gravity = units::g0;
+  /// The model's constant air density, kg/m^3, used instead of the standard atmosphere unless
+  /// the Environment says otherwise (an AVL mass file's rho); none: the standard atmosphere.
+  std::optional<double> density;
   double mass;                    ///< kg
   double inverse_mass;            ///< 1/kg
   Vec3 cg_datum;                  ///< CG in the spec's datum axes, m

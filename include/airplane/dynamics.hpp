@@ -15,14 +15,27 @@ namespace airplane {
 
 /// Everything the equations of motion need besides the state; the defaults are the note's.
 struct Environment {
-  double g = units::g0;  ///< gravity, m/s^2, along +z of the earth axes (down)
-  /// When set, the air density everywhere, kg/m^3, instead of the standard atmosphere at the
-  /// current altitude: then a trimmed glide is an exact equilibrium (tests, studies).
+  /// When set, the gravity, m/s^2, along +z of the earth axes (down); else the model's
+  /// (Airframe::gravity: standard gravity unless its file says otherwise).
+  std::optional<double> g;
+  /// When set, the air density everywhere, kg/m^3, instead of the model's constant density
+  /// (Airframe::density) or, without one, the standard atmosphere at the current altitude:
+  /// then a trimmed glide is an exact equilibrium (tests, studies).
   std::optional<double> density;
   /// The deflections of the airframe's controls (the pilot's inputs), held while the state
   /// moves; none by default.
   Controls controls;
 };
+
+/// The gravity of a flight of `airframe` in `env`, m/s^2: env.g, else the model's.
+inline double gravity(const Airframe& airframe, const Environment& env) {
+  return env.g ? *env.g : airframe.gravity;
+}
+
+/// The air density of a flight of `airframe` in `env` at geometric altitude `altitude_m`,
+/// kg/m^3: env.density, else the model's constant density, else the US Standard Atmosphere
+/// 1976's (throws OutsideAtmosphere outside -5 km ... 80 km).
+double air_density(const Airframe& airframe, const Environment& env, double altitude_m);
 
 /// Time derivative of the state:
 ///   dp_n/dt    = R_nb v_b

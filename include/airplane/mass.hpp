@@ -55,6 +55,7 @@ InertiaComponents inertia_components(const Mat3& inertia);
 /// positive semi-definite, i.e. when its principal moments I1 <= I2 <= I3 are >= 0 and obey
 /// the triangle inequality I3 <= I1 + I2 (a body's principal moments are the sums
 /// J_b + J_c of its second moments J_a >= 0). Tolerance: 1e-9 of the trace, and 1e-300 kg m^2.
-std::string inertia_fault(const Mat3& inertia);
+/// With `triangle` false only the principal moments' signs are checked (AVL's mass files).
+std::string inertia_fault(const Mat3& inertia, bool triangle = true);
 
 }  // namespace airplane

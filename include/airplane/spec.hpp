@@ -58,6 +58,9 @@ struct PointMassSpec {
   SourceLocation where;          ///< the item in its file
   SourceLocation name_where;     ///< its name's value (empty: use `where`)
   SourceLocation inertia_where;  ///< where its inertia was last given (file value or --set)
+  /// The inertia as an AVL mass file gives it: positive semi-definite but not held to the
+  /// triangle inequality, as AVL does not (a slender item written with Ixx = 0).
+  bool inertia_as_given = false;
 };
 
 /// A control surface declared on a section (AVL's CONTROL): it covers the segment from this
@@ -175,6 +178,14 @@ struct AirfoilSpec {
 };
 
 /// The airframe as written in a model file, converted to SI.
+/// The conditions a model flies in unless a flight says otherwise (the model file's
+/// [environment]; an AVL mass file's g and rho): MuJoCo's model options, not the state.
+struct EnvironmentSpec {
+  std::optional<double> gravity;  ///< m/s^2; none: standard gravity
+  std::optional<double> density;  ///< kg/m^3, constant; none: the standard atmosphere
+  SourceLocation where;
+};
+
 struct AirframeSpec {
   std::string name;
   std::string description;
@@ -184,6 +195,7 @@ struct AirframeSpec {
   std::vector<PointMassSpec> masses;
   std::vector<SurfaceSpec> surfaces;
   std::vector<PanelSpec> panels;
+  EnvironmentSpec environment;
   /// Why the model has no masses, when it may lack them (an AVL geometry without its mass
   /// file, io/avl_model.hpp): compile() then gives it a nominal mass of 1 kg with a unit
   /// inertia at the datum, so that its geometry can be shown, and Airframe::no_mass keeps the

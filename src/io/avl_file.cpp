@@ -9,6 +9,7 @@
 #include <map>
 
 #include "airplane/io/text_file.hpp"
+#include "airplane/units.hpp"
 #include "text_lines.hpp"
 
 namespace airplane {
@@ -163,10 +164,13 @@ class Parser {
       for (const AvlBody& b : g.bodies)
         if (owner && b.where.line < lines.number() && b.where.line > owner->where.line)
           owner = nullptr;
+      std::pair<std::string, SourceLocation> a{
+          std::string(trim_blanks(l.substr(avl_annotation_tag.size()))),
+          SourceLocation{file_, lines.number(), 0}};
       if (owner)
-        owner->annotations.emplace_back(
-            std::string(trim_blanks(l.substr(avl_annotation_tag.size()))),
-            SourceLocation{file_, lines.number(), 0});
+        owner->annotations.push_back(std::move(a));
+      else if (g.surfaces.empty() || lines.number() < g.surfaces.front().where.line)
+        g.annotations.push_back(std::move(a));
     }
     for (const AvlSurface& s : g.surfaces) {
       if (s.sections.size() < 2)
@@ -570,6 +574,28 @@ AvlGeometry read_avl(const std::filesystem::path& path) {
   return parse_avl(read_text_file(path), path.string());
 }
 
+std::optional<double> avl_unit_si(char kind, std::string_view name) {
+  struct Entry {
+    char kind;
+    std::string_view name;
+    double si;
+  };
+  static constexpr Entry entries[] = {
+      {'L', "m", 1.0},          {'L', "cm", 0.01},        {'L', "mm", 0.001},
+      {'L', "km", 1000.0},      {'L', "in", units::inch}, {'L', "inch", units::inch},
+      {'L', "ft", units::ft},   {'M', "kg", 1.0},         {'M', "g", 0.001},
+      {'M', "gm", 0.001},       {'M', "lb", units::lb},   {'M', "lbm", units::lb},
+      {'M', "slug", units::slug}, {'M', "oz", units::lb / 16.0}, {'T', "s", 1.0},
+      {'T', "sec", 1.0},        {'T', "ms", 0.001},       {'T', "min", 60.0},
+      {'T', "hr", 3600.0},
+  };
+  std::string lower(name);
+  for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  for (const Entry& e : entries)
+    if (e.kind == kind && e.name == lower) return e.si;
+  return std::nullopt;
+}
+
 AvlMass parse_avl_mass(std::string_view text, const std::string& file_label) {
   check_text(text, file_label);
   AvlMass m;
@@ -589,15 +615,27 @@ AvlMass parse_avl_mass(std::string_view text, const std::string& file_label) {
         throw InputError(at, fmt::format("{}: expected a positive number after '=', found '{}'",
                                          key, trim_blanks(l.text.substr(eq + 1))));
       const std::string unit = rhs.size() > 1 ? std::string(rhs[1]) : std::string();
+      // The unit's name in SI: what AVL computes in, and what g and rho are given in.
+      const auto named = [&](char kind, const char* names) {
+        if (unit.empty()) return 1.0;
+        const std::optional<double> si = avl_unit_si(kind, unit);
+        if (!si)
+          throw InputError(at, fmt::format("{}: expected the unit's name ({}), found '{}'",
+                                           trim_blanks(l.text.substr(0, eq)), names, unit));
+        return *si;
+      };
       if (key == "lunit") {
         m.lunit = *v;
         m.lunit_name = unit;
+        m.lname_si = named('L', "m, cm, mm, km, in or ft");
       } else if (key == "munit") {
         m.munit = *v;
         m.munit_name = unit;
+        m.mname_si = named('M', "kg, g, lb, lbm, slug or oz");
       } else if (key == "tunit") {
         m.tunit = *v;
         m.tunit_name = unit;
+        m.tname_si = named('T', "s, sec, ms, min or hr");
       } else if (key == "g") {
         m.g = *v;
       } else if (key == "rho") {
@@ -663,6 +701,7 @@ std::string avl_text(const AvlGeometry& g) {
     line("#CDp");
     line(avl_number(*g.cdp));
   }
+  for (const auto& a : g.annotations) line(std::string(avl_annotation_tag) + " " + a.first);
   for (const AvlSurface& f : g.surfaces) {
     line("#" + std::string(60, '='));
     line("SURFACE");

@@ -8,6 +8,7 @@
 #include <set>
 
 #include "airplane/airframe.hpp"
+#include "airplane/atmosphere.hpp"
 #include "airplane/io/text_file.hpp"
 #include "airplane/mass.hpp"
 #include "airplane/sections.hpp"
@@ -131,10 +132,11 @@ struct RoleGuess {
   double x = 0.0;  // mean leading-edge x, body axes
 };
 
-// The KEY=VALUE words of a surface's annotations (AvlSurface::annotations).
-std::map<std::string, std::pair<std::string, SourceLocation>> annotations_of(const AvlSurface& f) {
+// The KEY=VALUE words of annotations (AvlSurface::annotations, AvlGeometry::annotations).
+std::map<std::string, std::pair<std::string, SourceLocation>> annotations_of(
+    const std::vector<std::pair<std::string, SourceLocation>>& annotations) {
   std::map<std::string, std::pair<std::string, SourceLocation>> out;
-  for (const auto& [text, where] : f.annotations) {
+  for (const auto& [text, where] : annotations) {
     std::size_t i = 0;
     while (i < text.size()) {
       while (i < text.size() && text[i] == ' ') ++i;
@@ -180,8 +182,9 @@ AvlImport import_avl(const AvlGeometry& g, const std::optional<AvlMass>& mass,
   AirframeSpec& spec = out.spec;
   spec.where = g.where;
   spec.name = std::filesystem::path(g.where.file).stem().string();
-  const double L = mass ? mass->lunit : 1.0;  // m per Lunit
-  const double M = mass ? mass->munit : 1.0;  // kg per Munit
+  // m per length of the files, kg per mass: Lunit times its named unit in SI.
+  const double L = mass ? mass->lunit * mass->lname_si : 1.0;
+  const double M = mass ? mass->munit * mass->mname_si : 1.0;
   spec.description = fmt::format(
       "imported from AVL: {} (Sref {:.6g}, Cref {:.6g}, Bref {:.6g} "
       "Lunit; Lunit = {:.6g} m)",
@@ -238,7 +241,7 @@ AvlImport import_avl(const AvlGeometry& g, const std::optional<AvlMass>& mass,
                        fmt::format("SURFACE '{}': YDUPLICATE: expected it only with "
                                    "iYsym = 0 (AVL's rule), found iYsym = {}",
                                    f.name, g.iysym));
-    const auto notes = annotations_of(f);
+    const auto notes = annotations_of(f.annotations);
     const auto noted = [&](const char* key) -> const std::pair<std::string, SourceLocation>* {
       const auto it = notes.find(key);
       return it == notes.end() ? nullptr : &it->second;
@@ -440,17 +443,40 @@ AvlImport import_avl(const AvlGeometry& g, const std::optional<AvlMass>& mass,
                                    s * it.inertia[2], 0.0 - s * it.inertia[3],
                                    s * it.inertia[4], 0.0 - s * it.inertia[5]};
       m.inertia = inertia_tensor(c);
-      if (const std::string fault = inertia_fault(m.inertia); !fault.empty())
+      if (const std::string fault = inertia_fault(m.inertia, false); !fault.empty())
         throw InputError(it.where,
                          fmt::format("item '{}': Ixx Iyy Izz Ixy Ixz Iyz: {}", m.name, fault));
+      // AVL takes an item's tensor as given; so do we, saying so, when no body could have it.
+      if (const std::string fault = inertia_fault(m.inertia); !fault.empty()) {
+        m.inertia_as_given = true;
+        out.notes.push_back(fmt::format("item '{}' ({}): its own inertia is taken as given, as "
+                                        "AVL takes it, though {}",
+                                        m.name, it.where.str(), fault));
+      }
       m.where = it.where;
       m.inertia_where = it.where;
       if (m.mass > 0.0) spec.masses.push_back(std::move(m));
     }
-    if (mass->g || mass->rho)
-      out.notes.push_back(
-          "g and rho of the mass file: not used (the standard atmosphere at the "
-          "flight's altitude and standard gravity are)");
+    // g and rho: the model's defaults for its flights, as AVL's, in the named units
+    // (avl_doc.txt: "Must be in the unit names given above"), unless export_avl() noted that
+    // the model flies in the standard atmosphere (it must give AVL a rho all the same).
+    spec.environment.where = mass->where;
+    const double ln = mass->lname_si;
+    if (mass->g) spec.environment.gravity = *mass->g * ln / (mass->tname_si * mass->tname_si);
+    const auto header = annotations_of(g.annotations);
+    const auto standard = header.find("density");
+    if (standard != header.end() && standard->second.first != "standard")
+      throw InputError(standard->second.second,
+                       fmt::format("{} density: expected 'standard', found '{}'",
+                                   avl_annotation_tag, standard->second.first));
+    if (mass->rho && standard == header.end()) {
+      spec.environment.density = *mass->rho * mass->mname_si / (ln * ln * ln);
+      out.notes.push_back(fmt::format(
+          "rho of the mass file: the model flies in air of constant density {:.6g} kg/m^3, as "
+          "AVL does, whatever its altitude (an imported model file's [environment] can change "
+          "it)",
+          *spec.environment.density));
+    }
   } else {
     spec.no_mass = fmt::format(
         "{} has no mass file: expected {} beside it or --mass FILE.mass "
@@ -678,8 +704,12 @@ AvlExport export_avl(const AirframeSpec& spec) {
   m.lunit_name = "m";
   m.munit_name = "kg";
   m.tunit_name = "s";
-  m.g = 9.80665;
-  m.rho = 1.225;
+  // AVL needs g and rho for its dimensional results: the model's, else standard gravity and the
+  // sea-level density of the standard atmosphere, noted in the geometry so that an import
+  // flies in the standard atmosphere again.
+  m.g = af.gravity;
+  m.rho = af.density ? *af.density : standard_density(0.0);
+  if (!af.density) g.annotations.emplace_back("density=standard", SourceLocation{});
   for (std::size_t k = 0; k < af.masses.size(); ++k) {
     const PointMass& pm = af.masses[k];
     AvlMassItem it;
@@ -753,6 +783,12 @@ ImportedFiles imported_model_files(const AvlImport& imported, const std::string&
     t += "# No mass file was given: add [[mass]] items before flying this model.\n";
   t += fmt::format("\n[model]\nname = {}\ndescription = {}\n", toml_string(spec.name),
                    toml_string(spec.description));
+  const EnvironmentSpec& e = spec.environment;
+  if (e.gravity || e.density) {
+    t += fmt::format("\n[environment]  # {}: the mass file's g and rho\n", e.where.str());
+    if (e.gravity) t += fmt::format("gravity_m_s2 = {}\n", num(*e.gravity));
+    if (e.density) t += fmt::format("density_kg_m3 = {}\n", num(*e.density));
+  }
   for (std::size_t k = 0; k < spec.airfoils.size(); ++k) {
     const AirfoilSpec& a = spec.airfoils[k];
     const NacaSection& s = imported.sections[k];
@@ -771,6 +807,8 @@ ImportedFiles imported_model_files(const AvlImport& imported, const std::string&
       const InertiaComponents c = inertia_components(m.inertia);
       t += fmt::format("inertia_kg_m2 = [{}, {}, {}, {}, {}, {}]  # Ixx Iyy Izz Ixy Ixz Iyz\n",
                        num(c[0]), num(c[1]), num(c[2]), num(c[3]), num(c[4]), num(c[5]));
+      if (m.inertia_as_given)
+        t += "inertia_as_given = true  # as AVL takes it: no body has this tensor\n";
     }
   }
   for (const SurfaceSpec& s : spec.surfaces) {

@@ -121,7 +121,9 @@ PointMassSpec read_mass(const toml::table& t, const std::string& file, std::size
     std::copy(list->begin(), list->end(), c.begin());
     m.inertia = inertia_tensor(c);
     m.inertia_where = f.where(*node);
-    if (const std::string fault = inertia_fault(m.inertia); !fault.empty())
+    // inertia_as_given: an AVL mass file's tensor, not held to the triangle inequality.
+    m.inertia_as_given = f.flag("inertia_as_given", false);
+    if (const std::string fault = inertia_fault(m.inertia, !m.inertia_as_given); !fault.empty())
       f.fail(*node, key, fault);
   }
   f.finish();
@@ -442,6 +444,13 @@ AirframeSpec parse_model(std::string_view text, const std::string& file_label,
     m.finish();
   }
   if (spec.name.empty()) spec.name = std::filesystem::path(file_label).stem().string();
+  if (const toml::table* env = top.optional_table("environment")) {
+    Fields e(*env, file_label, "[environment]");
+    spec.environment.where = e.where();
+    spec.environment.gravity = e.optional_quantity("gravity", Dimension::acceleration, io::positive());
+    spec.environment.density = e.optional_quantity("density", Dimension::density, io::positive());
+    e.finish();
+  }
 
   for (const toml::table* t : items_of(top, "airfoil")) {
     Fields f(*t, file_label, item_context(*t, "airfoil", spec.airfoils.size()));

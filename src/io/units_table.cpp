@@ -38,6 +38,10 @@ constexpr UnitEntry unit_table[] = {
     {Dimension::inertia, "kg_m2", 1.0},
     {Dimension::inertia, "lb_ft2", units::lb* units::ft2},
     {Dimension::inertia, "lb_in2", units::lb* units::inch* units::inch},
+    {Dimension::acceleration, "m_s2", 1.0},
+    {Dimension::acceleration, "ft_s2", units::ft},
+    {Dimension::density, "kg_m3", 1.0},
+    {Dimension::density, "slug_ft3", units::slug / (units::ft2 * units::ft)},
 };
 
 }  // namespace
@@ -56,6 +60,10 @@ const char* dimension_name(Dimension d) {
       return "a velocity";
     case Dimension::angular_rate:
       return "an angular rate";
+    case Dimension::acceleration:
+      return "an acceleration";
+    case Dimension::density:
+      return "a density";
     case Dimension::inertia:
       return "a moment of inertia";
   }

@@ -10,7 +10,7 @@
 namespace airplane::io {
 
 /// Physical dimension of a quantity; each has its unit suffixes.
-enum class Dimension { length, area, mass, angle, velocity, angular_rate, inertia };
+enum class Dimension { length, area, mass, angle, velocity, angular_rate, inertia, acceleration, density };
 
 /// A closed interval of allowed SI values with a phrase for messages ("> 0", "within +-90 deg").
 struct Range {

@@ -358,6 +358,8 @@ Json info_json(const Airframe& af) {
                {"surfaces", std::move(surfaces)}};
   // A model without masses (an AVL geometry without its mass file): why it cannot fly.
   if (!af.no_mass.empty()) info["no_mass"] = af.no_mass;
+  info["gravity_m_s2"] = af.gravity;
+  if (af.density) info["density_kg_m3"] = *af.density;
   return info;
 }
 

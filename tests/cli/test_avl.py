@@ -6,6 +6,10 @@ AIRPLANE_BIN names the program (CTest sets it); without it, build/airplane is us
 """
 
 
+import json
+import math
+import re
+
 import pytest
 
 # The command-line tests' own runner (AIRPLANE_BIN or build/airplane), not a copy of it.
@@ -100,3 +104,32 @@ def test_the_sailplane_in_both_formats_is_one_airframe(tmp_path):
     sweep = run_json("sweep", examples / "sailplane.avl", "--dihedral-deg", "0:8:2")
     assert 0 < sweep["neutral_dihedral_deg"] < 8
     run("draw", examples / "sailplane.avl", "-o", tmp_path / "s.svg")
+
+
+# AVL 3.32's own reading of each test model: mass, CG, inertia about the CG and surface areas,
+# stored by tools/avl_reference_check.py --store (CI cannot build AVL). AVL prints 4
+# significant digits (hence 1e-3); its surface area is the sum of its strips' chord x width,
+# which differs from the exact trapezoids that our panels hold by up to 2e-3 on these models.
+AVL_REFERENCE = ROOT / "tests" / "data" / "avl" / "avl-models-reference.json"
+
+
+@pytest.mark.parametrize("name", FLYING)
+def test_import_matches_avls_own_mass_properties_and_areas(name):
+    ref = json.loads(AVL_REFERENCE.read_text())[f"{name}.avl"]
+    info = run_json("info", AVL / f"{name}.avl")
+    ft, slug_ft2 = 0.3048, 0.45359237 * 9.80665 * 0.3048
+    assert info["mass_kg"] == pytest.approx(ref["mass_kg"], rel=1e-3)
+    size = math.sqrt(sum(ref["surface_areas_m2"].values()))
+    for ours, avl in zip(info["cg_ft"], ref["cg_m"]):
+        assert ours * ft == pytest.approx(avl, abs=1e-3 * size)
+    big = max(abs(x) for row in ref["inertia_kg_m2"] for x in row)
+    for row_ours, row_avl in zip(info["inertia_slug_ft2"], ref["inertia_kg_m2"]):
+        for ours, avl in zip(row_ours, row_avl):
+            assert ours * slug_ft2 == pytest.approx(avl, abs=1e-3 * big)
+    areas = {}
+    for s in info["surfaces"]:
+        k = re.sub(r"[^a-z0-9]+", "-", s["name"].lower()).strip("-").removesuffix("-image")
+        areas[k] = areas.get(k, 0.0) + s["area_ft2"] * ft * ft
+    assert set(areas) == set(ref["surface_areas_m2"])
+    for k, a in ref["surface_areas_m2"].items():
+        assert areas[k] == pytest.approx(a, rel=2e-3), k

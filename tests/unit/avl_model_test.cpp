@@ -4,6 +4,7 @@
 
 #include "airplane/io/avl_model.hpp"
 
+#include <fmt/format.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -190,6 +191,98 @@ TEST(AvlImport, WithoutAMassFileTheGeometryShowsButCannotFly) {
     EXPECT_THAT(e.what(), HasSubstr("cannot trim: "));
     EXPECT_THAT(e.what(), HasSubstr("has no mass file"));
   }
+}
+
+// The mass file's units by name (avl_doc.txt: Lunit is a multiple of the named unit) and its
+// g and rho, in the named units, as the model's defaults: rect-tail's masses and lengths
+// written in feet and slugs give the same airframe as its metre file, flying in the file's
+// gravity and a constant density.
+TEST(AvlImport, MassFileUnitNamesGravityAndDensity) {
+  const AvlGeometry metres = read_avl(models / "rect-tail.avl");
+  const AvlImport si = import_avl(metres, read_avl_mass(models / "rect-tail.mass"), models);
+  // The same files in feet: each length / 0.3048 (the geometry scaled by SCALE-free rewriting
+  // would change the file; instead Lunit = 1/0.3048 ft is one metre), masses in slugs.
+  const double m_per_ft = units::ft, kg_per_slug = units::slug;
+  const std::string text = fmt::format(
+      "Lunit = {} ft\nMunit = {} slug\nTunit = 1.0 s\ng = 32.0\nrho = 0.002\n"
+      "80.0 -1.2 0.0 0.0 2 3 3\n90.0 0.3 0.0 -0.3 10 10 5\n40.0 1.0 0.0 -0.1\n"
+      "15.0 3.0 0.0 0.0\n10.0 4.6 0.0 0.2 1 0.5 0.6 0 0.1 0\n30.0 0.4 2.5 0.0 60 2 62\n"
+      "30.0 0.4 -2.5 0.0 60 2 62\n",
+      1.0 / m_per_ft, 1.0 / kg_per_slug);
+  const AvlImport ft = import_avl(metres, parse_avl_mass(text, "rect-tail-ft.mass"), models);
+  const Airframe a = compile(si.spec), b = compile(ft.spec);
+  EXPECT_NEAR(b.mass, a.mass, 1e-12 * a.mass);
+  EXPECT_NEAR(b.reference_area, a.reference_area, 1e-12 * a.reference_area);
+  EXPECT_LT((b.inertia_b - a.inertia_b).norm(), 1e-12 * a.inertia_b.norm());
+  // g = 9.81 m/s^2 and rho = 1.225 kg/m^3 in the metre file; 32 ft/s^2 and 0.002 slug/ft^3.
+  EXPECT_DOUBLE_EQ(a.gravity, 9.81);
+  ASSERT_TRUE(a.density.has_value());
+  EXPECT_DOUBLE_EQ(*a.density, 1.225);
+  EXPECT_NEAR(b.gravity, 32.0 * m_per_ft, 1e-12);
+  ASSERT_TRUE(b.density.has_value());
+  EXPECT_NEAR(*b.density, 0.002 * kg_per_slug / (m_per_ft * m_per_ft * m_per_ft), 1e-12);
+  // The density is the same at every altitude: the trims at sea level and at 3 km agree.
+  const TrimResult low = trim(a, 0.0), high = trim(a, 3000.0);
+  EXPECT_DOUBLE_EQ(high.tas, low.tas);
+  EXPECT_DOUBLE_EQ(low.q, 0.5 * 1.225 * low.tas * low.tas);
+  // The flight's own environment overrides the model's: weight 2x -> q 2x at the same alpha.
+  Environment heavier;
+  heavier.g = 2.0 * 9.81;
+  EXPECT_NEAR(trim(a, 0.0, heavier).q, 2.0 * low.q, 1e-9 * low.q);
+  // The model file written by `airplane import` keeps both.
+  const std::string model = imported_model_files(si, "rect-tail.avl", "rect-tail-airfoils").model;
+  EXPECT_THAT(model, HasSubstr("\n[environment]  # "));
+  EXPECT_THAT(model, HasSubstr("\ngravity_m_s2 = 9.81"));
+  EXPECT_THAT(model, HasSubstr("\ndensity_kg_m3 = 1.225"));
+}
+
+// AVL takes an item's own tensor as given (runs/bd.mass has items with Ixx = 0 and
+// Iyy < Izz, which no body has): so does the import, saying so, and the model file it writes
+// reads back; a tensor with a negative principal moment is still refused.
+TEST(AvlImport, AnItemsInertiaIsTakenAsAvlTakesIt) {
+  const AvlGeometry g = read_avl(models / "rect-tail.avl");
+  const AvlImport im = import_avl(
+      g, parse_avl_mass("Lunit = 1 m\n100 0 0 0 0 0.00397 0.00405 ! servo\n200 0 1 0\n200 0 -1 0\n"
+                        "10 1 0 0\n",
+                        "thin.mass"),
+      models);
+  ASSERT_EQ(im.spec.masses.size(), 4u);
+  EXPECT_TRUE(im.spec.masses[0].inertia_as_given);
+  EXPECT_FALSE(im.spec.masses[1].inertia_as_given);
+  bool noted = false;
+  for (const std::string& n : im.notes)
+    noted |= n.find("item 'servo' (thin.mass:2): its own inertia is taken as given") !=
+             std::string::npos;
+  EXPECT_TRUE(noted);
+  const Airframe af = compile(im.spec);
+  EXPECT_NEAR(af.masses[0].inertia(2, 2), 0.00405, 1e-15);
+  const std::string model = imported_model_files(im, "rect-tail.avl", "airfoils").model;
+  EXPECT_THAT(model, HasSubstr("inertia_as_given = true"));
+  AirframeSpec strict = im.spec;
+  strict.masses[0].inertia_as_given = false;
+  EXPECT_THROW(compile(strict), InputError);
+}
+
+// An export of a model flying in the standard atmosphere says so in the geometry, so that its
+// import flies in it again; a model with a constant density exports it as rho.
+TEST(AvlExport, TheEnvironmentComesBack) {
+  const AirframeSpec spec = read_model(resolve_model("cessna150"));
+  const AvlExport e = export_avl(spec);
+  EXPECT_THAT(avl_text(e.geometry), HasSubstr("#@airplane density=standard\n"));
+  const AvlImport back = import_avl(parse_avl(avl_text(e.geometry), "c.avl"),
+                                    parse_avl_mass(avl_mass_text(e.mass), "c.mass"), ".");
+  EXPECT_FALSE(back.spec.environment.density.has_value());
+  EXPECT_EQ(compile(back.spec).gravity, units::g0);
+
+  AirframeSpec dense = spec;
+  dense.environment.density = 1.1;
+  dense.environment.gravity = 9.7;
+  const AvlExport d = export_avl(dense);
+  EXPECT_THAT(avl_text(d.geometry), ::testing::Not(HasSubstr("density=standard")));
+  const AvlImport back2 = import_avl(parse_avl(avl_text(d.geometry), "d.avl"),
+                                     parse_avl_mass(avl_mass_text(d.mass), "d.mass"), ".");
+  EXPECT_DOUBLE_EQ(*back2.spec.environment.density, 1.1);
+  EXPECT_DOUBLE_EQ(*back2.spec.environment.gravity, 9.7);
 }
 
 // An export of ours read back: the panels (positions, areas, chords, axes) and the mass

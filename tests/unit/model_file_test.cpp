@@ -43,6 +43,39 @@ TEST(ModelFile, ConvertsEveryUnitToSI) {
   EXPECT_EQ(s.name, "inline");  // the file stem when [model] has no name
 }
 
+// [environment]: the gravity and constant density a model flies in unless the flight says
+// otherwise; none: standard gravity and the standard atmosphere.
+TEST(ModelFile, TheEnvironmentIsTheModelsDefault) {
+  const Airframe plain = compile(inline_model(three_masses));
+  EXPECT_EQ(plain.gravity, units::g0);
+  EXPECT_FALSE(plain.density.has_value());
+  const AirframeSpec s =
+      inline_model(std::string("[environment]\ngravity_ft_s2 = 32\ndensity_slug_ft3 = 0.002\n") +
+                   three_masses);
+  ASSERT_TRUE(s.environment.gravity && s.environment.density);
+  EXPECT_TRUE(near(*s.environment.gravity, 32 * units::ft, 1e-15));
+  EXPECT_TRUE(near(*s.environment.density, 0.002 * units::slug / std::pow(units::ft, 3), 1e-15));
+  const Airframe af = compile(s);
+  EXPECT_EQ(af.gravity, *s.environment.gravity);
+  // What a flight sees: the model's values unless the Environment sets its own.
+  Environment env;
+  EXPECT_EQ(gravity(af, env), af.gravity);
+  EXPECT_EQ(air_density(af, env, 3000.0), *af.density);
+  EXPECT_EQ(air_density(plain, env, 3000.0), standard_density(3000.0));
+  env.g = 1.0;
+  env.density = 0.5;
+  EXPECT_EQ(gravity(af, env), 1.0);
+  EXPECT_EQ(air_density(af, env, 0.0), 0.5);
+  // The weight in the equations of motion: a body at rest falls at the model's g.
+  State x;
+  x.p_n = Vec3(0, 0, -1000);
+  EXPECT_TRUE(near(derivative(af, x).v_dot_b.z(), 32 * units::ft, 1e-12));
+  AirframeSpec bad = s;
+  bad.environment.gravity = -1.0;
+  EXPECT_THAT(input_error_of([&] { compile(bad); }),
+              HasSubstr("environment: gravity, m/s^2: expected a finite number > 0, found -1"));
+}
+
 TEST(ModelFile, ErrorsSayWhereWhatWasExpectedAndWhatWasFound) {
   const std::string base = three_masses;
   EXPECT_THAT(error_of("[[mass]]\nname = \"x\"\nmass = 3\nposition_ft = [0,0,0]\n"),

@@ -105,6 +105,8 @@ struct AvlGeometry {
   std::optional<double> cdp;
   std::vector<AvlSurface> surfaces;
   std::vector<AvlBody> bodies;
+  /// Annotations before the first SURFACE: facts of the whole model (AvlSurface::annotations).
+  std::vector<std::pair<std::string, SourceLocation>> annotations;
   SourceLocation where;  ///< the file
 };
 
@@ -118,11 +120,23 @@ struct AvlMassItem {
   SourceLocation where;
 };
 
+/// The SI value of a unit name of a mass file's Lunit (kind 'L': m, cm, mm, km, in, ft),
+/// Munit ('M': kg, g, lb, lbm, slug, oz) or Tunit ('T': s, sec, ms, min, hr), or nullopt for a
+/// name we do not know.
+std::optional<double> avl_unit_si(char kind, std::string_view name);
+
 /// A whole mass file.
 struct AvlMass {
-  double lunit = 1.0, munit = 1.0, tunit = 1.0;  ///< m, kg, s per unit
+  /// "Lunit = 0.0254 m": one length of the files is 0.0254 of the named unit ("m"), in
+  /// which AVL then computes; likewise Munit and Tunit.
+  double lunit = 1.0, munit = 1.0, tunit = 1.0;
   std::string lunit_name, munit_name, tunit_name;
-  std::optional<double> g, rho;  ///< in the file's units
+  /// The named units in SI (avl_unit_si(): m per "ft", ...); 1 for m, kg and s, and for a
+  /// unit without a name.
+  double lname_si = 1.0, mname_si = 1.0, tname_si = 1.0;
+  /// Gravity and density in the named units (avl_doc.txt: "Must be in the unit names given
+  /// above"): g in lname/tname^2, rho in mname/lname^3.
+  std::optional<double> g, rho;
   std::vector<AvlMassItem> items;
   SourceLocation where;  ///< the file
 };
