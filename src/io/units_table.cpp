@@ -42,6 +42,8 @@ constexpr UnitEntry unit_table[] = {
     {Dimension::acceleration, "ft_s2", units::ft},
     {Dimension::density, "kg_m3", 1.0},
     {Dimension::density, "slug_ft3", units::slug / (units::ft2 * units::ft)},
+    {Dimension::force, "lbf", units::lbf},
+    {Dimension::force, "N", 1.0},
 };
 
 }  // namespace
@@ -66,6 +68,8 @@ const char* dimension_name(Dimension d) {
       return "a density";
     case Dimension::inertia:
       return "a moment of inertia";
+    case Dimension::force:
+      return "a force";
   }
   return "a quantity";
 }
