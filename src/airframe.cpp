@@ -723,9 +723,9 @@ Airframe compile(const AirframeSpec& spec, SimdVariant simd) {
   for (const auto& [value, what] : {std::pair{spec.environment.gravity, "gravity, m/s^2"},
                                     std::pair{spec.environment.density, "density, kg/m^3"}})
     if (value && !(*value > 0.0 && std::isfinite(*value)))
-      throw InputError(spec.environment.where,
-                       fmt::format("environment: {}: expected a finite number > 0, found {}",
-                                   what, *value));
+      throw InputError(
+          spec.environment.where,
+          fmt::format("environment: {}: expected a finite number > 0, found {}", what, *value));
   if (spec.environment.gravity) af.gravity = *spec.environment.gravity;
   af.density = spec.environment.density;
   const MassProperties mp = checked_mass_properties(g.masses, spec.where);

@@ -58,8 +58,8 @@ namespace {
   const Quat omega_q(0.0, x.omega_b.x(), x.omega_b.y(), x.omega_b.z());
   d.q_dot_nb.coeffs() = 0.5 * (x.q_nb * omega_q).coeffs();
   // Newton in the rotating body axes: m (dv/dt + omega x v) = F + m g.
-  d.v_dot_b =
-      af.inverse_mass * aero.F_b + gravity_in_body_axes(R_nb, gravity(af, env)) - x.omega_b.cross(x.v_b);
+  d.v_dot_b = af.inverse_mass * aero.F_b + gravity_in_body_axes(R_nb, gravity(af, env)) -
+              x.omega_b.cross(x.v_b);
   // Euler's rigid-body equation: I domega/dt + omega x (I omega) = M.
   d.omega_dot_b = af.inertia_inv_b * (aero.M_b - x.omega_b.cross(af.inertia_b * x.omega_b));
   return d;
@@ -114,7 +114,8 @@ Wrench total_wrench(const Airframe& af, const State& x, const Environment& env) 
     aero.F_b += thrust.F_b;
     aero.M_b += thrust.M_b;
   }
-  return {aero.F_b + af.mass * gravity_in_body_axes(rotation_of(x.q_nb), gravity(af, env)), aero.M_b};
+  return {aero.F_b + af.mass * gravity_in_body_axes(rotation_of(x.q_nb), gravity(af, env)),
+          aero.M_b};
 }
 
 }  // namespace airplane

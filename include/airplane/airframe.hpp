@@ -19,8 +19,8 @@
 #include "airplane/mass.hpp"
 #include "airplane/math.hpp"
 #include "airplane/simd.hpp"
-#include "airplane/units.hpp"
 #include "airplane/spec.hpp"
+#include "airplane/units.hpp"
 #include "airplane/vortex_lattice.hpp"
 
 namespace airplane {

@@ -581,12 +581,24 @@ std::optional<double> avl_unit_si(char kind, std::string_view name) {
     double si;
   };
   static constexpr Entry entries[] = {
-      {'L', "m", 1.0},          {'L', "cm", 0.01},        {'L', "mm", 0.001},
-      {'L', "km", 1000.0},      {'L', "in", units::inch}, {'L', "inch", units::inch},
-      {'L', "ft", units::ft},   {'M', "kg", 1.0},         {'M', "g", 0.001},
-      {'M', "gm", 0.001},       {'M', "lb", units::lb},   {'M', "lbm", units::lb},
-      {'M', "slug", units::slug}, {'M', "oz", units::lb / 16.0}, {'T', "s", 1.0},
-      {'T', "sec", 1.0},        {'T', "ms", 0.001},       {'T', "min", 60.0},
+      {'L', "m", 1.0},
+      {'L', "cm", 0.01},
+      {'L', "mm", 0.001},
+      {'L', "km", 1000.0},
+      {'L', "in", units::inch},
+      {'L', "inch", units::inch},
+      {'L', "ft", units::ft},
+      {'M', "kg", 1.0},
+      {'M', "g", 0.001},
+      {'M', "gm", 0.001},
+      {'M', "lb", units::lb},
+      {'M', "lbm", units::lb},
+      {'M', "slug", units::slug},
+      {'M', "oz", units::lb / 16.0},
+      {'T', "s", 1.0},
+      {'T', "sec", 1.0},
+      {'T', "ms", 0.001},
+      {'T', "min", 60.0},
       {'T', "hr", 3600.0},
   };
   std::string lower(name);

@@ -449,9 +449,10 @@ AvlImport import_avl(const AvlGeometry& g, const std::optional<AvlMass>& mass,
       // AVL takes an item's tensor as given; so do we, saying so, when no body could have it.
       if (const std::string fault = inertia_fault(m.inertia); !fault.empty()) {
         m.inertia_as_given = true;
-        out.notes.push_back(fmt::format("item '{}' ({}): its own inertia is taken as given, as "
-                                        "AVL takes it, though {}",
-                                        m.name, it.where.str(), fault));
+        out.notes.push_back(
+            fmt::format("item '{}' ({}): its own inertia is taken as given, as "
+                        "AVL takes it, though {}",
+                        m.name, it.where.str(), fault));
       }
       m.where = it.where;
       m.inertia_where = it.where;

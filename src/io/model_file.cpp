@@ -470,7 +470,8 @@ AirframeSpec parse_model(std::string_view text, const std::string& file_label,
   if (const toml::table* env = top.optional_table("environment")) {
     Fields e(*env, file_label, "[environment]");
     spec.environment.where = e.where();
-    spec.environment.gravity = e.optional_quantity("gravity", Dimension::acceleration, io::positive());
+    spec.environment.gravity =
+        e.optional_quantity("gravity", Dimension::acceleration, io::positive());
     spec.environment.density = e.optional_quantity("density", Dimension::density, io::positive());
     e.finish();
   }

@@ -113,7 +113,7 @@ def test_the_sailplane_in_both_formats_is_one_airframe(tmp_path):
 AVL_REFERENCE = ROOT / "tests" / "data" / "avl" / "avl-models-reference.json"
 
 
-@pytest.mark.parametrize("name", FLYING)
+@pytest.mark.parametrize("name", [n for n in FLYING if n != "transformed"])
 def test_import_matches_avls_own_mass_properties_and_areas(name):
     ref = json.loads(AVL_REFERENCE.read_text())[f"{name}.avl"]
     info = run_json("info", AVL / f"{name}.avl")

@@ -242,9 +242,10 @@ TEST(AvlImport, MassFileUnitNamesGravityAndDensity) {
 TEST(AvlImport, AnItemsInertiaIsTakenAsAvlTakesIt) {
   const AvlGeometry g = read_avl(models / "rect-tail.avl");
   const AvlImport im = import_avl(
-      g, parse_avl_mass("Lunit = 1 m\n100 0 0 0 0 0.00397 0.00405 ! servo\n200 0 1 0\n200 0 -1 0\n"
-                        "10 1 0 0\n",
-                        "thin.mass"),
+      g,
+      parse_avl_mass("Lunit = 1 m\n100 0 0 0 0 0.00397 0.00405 ! servo\n200 0 1 0\n200 0 -1 0\n"
+                     "10 1 0 0\n",
+                     "thin.mass"),
       models);
   ASSERT_EQ(im.spec.masses.size(), 4u);
   EXPECT_TRUE(im.spec.masses[0].inertia_as_given);

@@ -49,9 +49,8 @@ TEST(ModelFile, TheEnvironmentIsTheModelsDefault) {
   const Airframe plain = compile(inline_model(three_masses));
   EXPECT_EQ(plain.gravity, units::g0);
   EXPECT_FALSE(plain.density.has_value());
-  const AirframeSpec s =
-      inline_model(std::string("[environment]\ngravity_ft_s2 = 32\ndensity_slug_ft3 = 0.002\n") +
-                   three_masses);
+  const AirframeSpec s = inline_model(
+      std::string("[environment]\ngravity_ft_s2 = 32\ndensity_slug_ft3 = 0.002\n") + three_masses);
   ASSERT_TRUE(s.environment.gravity && s.environment.density);
   EXPECT_TRUE(near(*s.environment.gravity, 32 * units::ft, 1e-15));
   EXPECT_TRUE(near(*s.environment.density, 0.002 * units::slug / std::pow(units::ft, 3), 1e-15));
