@@ -7,6 +7,7 @@
 
 #include "airplane/aero.hpp"
 #include "airplane/atmosphere.hpp"
+#include "airplane/dynamics.hpp"
 #include "airplane/error.hpp"
 #include "airplane/units.hpp"
 #include "airplane/vortex_lattice.hpp"
@@ -106,7 +107,7 @@ ModelRule model_rule(const Airframe& af, const TrimResult& trim) {
 
 LateralDerivatives lateral_derivatives(const Airframe& af, const TrimResult& trim,
                                        std::optional<SurfaceRole> role) {
-  const double rho = standard_density(trim.altitude), V = trim.tas, h = 1e-6;
+  const double rho = air_density(af, Environment{}, trim.altitude), V = trim.tas, h = 1e-6;
   // Moment of the selected panels at sideslip beta and body rates omega.
   const auto moment = [&](double beta, const Vec3& omega) {
     const Vec3 v = V * Vec3(std::cos(trim.alpha) * std::cos(beta), std::sin(beta),
@@ -120,7 +121,7 @@ LateralDerivatives lateral_derivatives(const Airframe& af, const TrimResult& tri
 }
 
 NoteDerivatives note_derivatives(const Airframe& af, const TrimResult& trim) {
-  const double rho = standard_density(trim.altitude), V = trim.tas;
+  const double rho = air_density(af, Environment{}, trim.altitude), V = trim.tas;
   const double S = af.reference_area, b = af.reference_span;
   // Lift of the wing panels (perpendicular to the flow, in the plane of symmetry) over q S.
   const auto wing_cl = [&](double alpha) {

@@ -293,7 +293,7 @@ struct Problem {
     e.controls = controls(p);
     const StateDerivative d = derivative(af, state(p), e);
     Eigen::Matrix<double, dynamics_rows + 1, 1> r;
-    r.head<3>() = d.v_dot_b / env.g;
+    r.head<3>() = d.v_dot_b / *env.g;
     r.segment<3>(3) = af.inertia_b * d.omega_dot_b / (W * af.reference_chord);
     r(6) = cl_target ? lift_coefficient(p) - *cl_target : 0.0;
     return r;
@@ -313,7 +313,7 @@ struct Problem {
       case p_speed:
         return std::max(p[p_speed], 1.0);
       case p_rate:
-        return env.g / std::max(p[p_speed], 1.0);
+        return *env.g / std::max(p[p_speed], 1.0);
       default:
         return 1.0;
     }
@@ -453,8 +453,10 @@ std::string describe(const TrimTarget& t) {
 SteadyTrim trim(const Airframe& af, const TrimTarget& target, const Environment& environment) {
   if (!af.no_mass.empty()) throw InputError("cannot trim: " + af.no_mass);
   if (af.panels.empty()) throw RuntimeFailure("cannot trim: the model has no aerodynamic panels");
-  if (!(environment.g > 0.0 && std::isfinite(environment.g)))
-    throw RuntimeFailure(fmt::format("cannot trim in gravity g = {} m/s^2", environment.g));
+  // The gravity: the environment's, else the model's.
+  const double g = gravity(af, environment);
+  if (!(g > 0.0 && std::isfinite(g)))
+    throw RuntimeFailure(fmt::format("cannot trim in gravity g = {} m/s^2", g));
   const bool turning = target.turn != TrimTarget::Turn::none;
   // The target's values.
   if (!std::isfinite(target.value))
@@ -505,12 +507,14 @@ SteadyTrim trim(const Airframe& af, const TrimTarget& target, const Environment&
                     "needs thrust",
                     describe(target), af.name));
 
-  // The air: the environment's density when it fixes one, else the standard atmosphere's.
-  pr.rho = environment.density ? *environment.density : standard_density(target.altitude);
+  // The air: the environment's density when it fixes one, else the model's, else the standard
+  // atmosphere's.
+  pr.rho = air_density(af, environment, target.altitude);
   if (!(pr.rho > 0.0 && std::isfinite(pr.rho)))
     throw RuntimeFailure(fmt::format("cannot trim in air of density {} kg/m^3", pr.rho));
   pr.env.density = pr.rho;
-  pr.W = af.mass * environment.g;
+  pr.env.g = g;
+  pr.W = af.mass * g;
   const double S = af.reference_area;
 
   // Unknowns and equations.
@@ -549,7 +553,7 @@ SteadyTrim trim(const Airframe& af, const TrimTarget& target, const Environment&
   // factor of the turn, the angle that gives it, the glide's angle -atan(C_D / C_L).
   const LiftCurve curve = lift_curve(af);
   const auto bank_for = [&](double V) {
-    return target.turn == TrimTarget::Turn::rate ? std::atan(V * target.turn_value / environment.g)
+    return target.turn == TrimTarget::Turn::rate ? std::atan(V * target.turn_value / g)
                                                  : p[p_bank];
   };
   const auto stall = [&](double cl_needed) {
@@ -596,7 +600,7 @@ SteadyTrim trim(const Airframe& af, const TrimTarget& target, const Environment&
     p[p_gamma] = target.level ? 0.0 : std::atan2(-ld.D, ld.L);
   }
   if (turning && target.turn == TrimTarget::Turn::bank)
-    p[p_rate] = environment.g * std::tan(p[p_bank]) / p[p_speed];
+    p[p_rate] = g * std::tan(p[p_bank]) / p[p_speed];
   if (target.level) p[p_throttle] = 0.5;
 
   // Newton.
@@ -705,7 +709,7 @@ SteadyTrim trim(const Airframe& af, const TrimTarget& target, const Environment&
   const StateDerivative d = derivative(af, x, ev);
   const Mat3 R_nb = x.q_nb.toRotationMatrix();
   const Vec3 F_b =
-      af.mass * (d.v_dot_b + x.omega_b.cross(x.v_b) - environment.g * R_nb.row(2).transpose());
+      af.mass * (d.v_dot_b + x.omega_b.cross(x.v_b) - g * R_nb.row(2).transpose());
   const Vec3 F_w = wind_axes_in_body(p[p_alpha], p[p_sideslip]).transpose() * F_b;
   out.load_factor = -F_w.z() / pr.W;
   out.side_force = F_w.y() / pr.W;

@@ -5,6 +5,7 @@
 
 #include "airplane/aero.hpp"
 #include "airplane/atmosphere.hpp"
+#include "airplane/dynamics.hpp"
 #include "airplane/linearize.hpp"
 #include "airplane/rule.hpp"
 #include "airplane/spec_edit.hpp"
@@ -38,7 +39,7 @@ Coefficients coefficients_at(const AirframeSpec& spec, double dihedral, double a
 }  // namespace
 
 StabilityDerivatives stability_derivatives(const Airframe& af, const TrimResult& t) {
-  const double rho = standard_density(t.altitude), V = t.tas;
+  const double rho = air_density(af, Environment{}, t.altitude), V = t.tas;
   const double S = af.reference_area, b = af.reference_span, c = af.reference_chord;
   const double q = 0.5 * rho * V * V;
   // Stability axes of the trim: x_s along the flight path's projection, z_s down.
