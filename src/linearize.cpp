@@ -18,8 +18,10 @@ LinearVector tangent_rate(const Airframe& airframe, const State& reference, cons
                           const Environment& env) {
   const State x = perturbed(reference, dx);
   const StateDerivative d = derivative(airframe, x, env);
-  // With q = exp(dphi/2) q0 and q0 fixed, d(dphi)/dt = omega_n + O(|dphi| |omega|), and the
-  // reference does not rotate, so omega_n = R_nb omega_b is the attitude rate to first order.
+  // With q = T(t) exp(dphi/2) q0, T(t) the reference's turn about the earth vertical at rate
+  // psi_dot (the identity when it does not turn), d(dphi)/dt = R(exp(dphi/2) q0) omega_b -
+  // psi_dot e_z to first order; the north and east components, the two kept, are those of
+  // omega_n = R_nb omega_b (docs/equations.md, "Linearisation").
   const Vec3 omega_n = x.q_nb * x.omega_b;
   LinearVector f;
   f << d.v_dot_b, d.omega_dot_b, omega_n.x(), omega_n.y();
@@ -46,7 +48,33 @@ Linearization linearize(const Airframe& airframe, const State& reference,
     const LinearVector fm = tangent_rate(airframe, reference, dx, env);
     lin.A.col(j) = (fp - fm) / (2.0 * h);
   }
+  // B: central differences in each input, the state held at the reference.
+  lin.inputs = linear_inputs(airframe);
+  lin.B.resize(linear_state_count, static_cast<Eigen::Index>(lin.inputs.size()));
+  for (std::size_t j = 0; j < lin.inputs.size(); ++j) {
+    const double h = 1e-6;
+    Environment plus = env, minus = env;
+    if (lin.inputs[j].control < 0) {
+      plus.controls.throttle += h;
+      minus.controls.throttle -= h;
+    } else {
+      plus.controls[lin.inputs[j].control] += h;
+      minus.controls[lin.inputs[j].control] -= h;
+    }
+    lin.B.col(static_cast<Eigen::Index>(j)) =
+        (tangent_rate(airframe, reference, LinearVector::Zero(), plus) -
+         tangent_rate(airframe, reference, LinearVector::Zero(), minus)) /
+        (2.0 * h);
+  }
   return lin;
+}
+
+std::vector<LinearInput> linear_inputs(const Airframe& airframe) {
+  std::vector<LinearInput> out;
+  for (std::size_t i = 0; i < airframe.controls.size(); ++i)
+    out.push_back({airframe.controls[i], "rad", static_cast<int>(i)});
+  if (has_propulsion(airframe)) out.push_back({"throttle", "1", -1});
+  return out;
 }
 
 }  // namespace airplane

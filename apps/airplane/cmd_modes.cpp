@@ -1,4 +1,5 @@
-// airplane modes: linearise about trim and name the modes.
+// airplane modes: linearise about trim (the note's glide, or the general trim of --cas-kt,
+// --alpha-deg or --cl with its controls) and name the modes; A and B in the JSON.
 
 #include <fmt/format.h>
 
@@ -11,23 +12,42 @@ namespace u = units;
 
 struct Options {
   ModelOptions model;
+  TrimOptions trim;
   double altitude_ft = default_altitude_ft;
 };
 
 int run(const Options& o) {
   const LoadedModel m = load(o.model);
-  const TrimResult t = trim(m.airframe, o.altitude_ft * u::ft);
-  const Linearization lin = linearize(m.airframe, t.state);
+  // The note's glide, or the general trim of the options with its controls.
+  const std::optional<TrimTarget> target = trim_target(o.trim, o.altitude_ft);
+  std::optional<SteadyTrim> steady;
+  if (target) steady = trim(m.airframe, *target);
+  const TrimResult t = steady ? steady->flight : trim(m.airframe, o.altitude_ft * u::ft);
+  Environment env;
+  if (steady) env.controls = steady->controls;
+  const Linearization lin = linearize(m.airframe, t.state, env);
   const std::vector<Mode> modes = find_modes(m.airframe, lin);
   if (o.model.json) {
-    Json j = {{"model", m.airframe.name}, {"trim", to_json(t)}, {"modes", Json::array()}};
+    Json j = {{"model", m.airframe.name},
+              {"trim", steady ? to_json(*steady) : to_json(t)},
+              {"modes", Json::array()}};
     for (const Mode& mode : modes) j["modes"].push_back(to_json(mode));
     j.update(to_json(lin));
     print_json(j);
     return 0;
   }
-  fmt::print("{}: modes about the glide at {:.0f} ft ({:.2f} kt CAS, alpha {:.3f} deg)\n",
-             m.airframe.name, o.altitude_ft, t.cas / u::kt, t.alpha / u::deg);
+  std::string controls;
+  if (steady)
+    for (const TrimControl& c : steady->control_values)
+      if (c.unknown) controls += fmt::format(", {} {:.3f} deg", c.name, c.value / u::deg);
+  if (steady && steady->has_propulsion && target->level)
+    controls += fmt::format(", throttle {:.4f}", steady->throttle);
+  if (steady && target->turn != TrimTarget::Turn::none)
+    controls += fmt::format(", bank {:.2f} deg, turning {:.3f} deg/s", steady->bank / u::deg,
+                            steady->turn_rate / u::deg);
+  fmt::print("{}: modes about the {} at {:.0f} ft ({:.2f} kt CAS, alpha {:.3f} deg{})\n",
+             m.airframe.name, steady && target->level ? "level flight" : "glide", o.altitude_ft,
+             t.cas / u::kt, t.alpha / u::deg, controls);
   fmt::print("  {:<14} {:>11} {:>11} {:>9} {:>8} {:>9} {:>12}\n", "mode", "real, 1/s",
              "imag, rad/s", "wn, rad/s", "zeta", "period, s", "t_half/dbl, s");
   for (const Mode& mode : modes) {
@@ -35,6 +55,17 @@ int run(const Options& o) {
     fmt::print("  {:<14} {:>11.5f} {:>11.5f} {:>9.4f} {:>8.4f} {:>9.3f} {:>11.2f} {}\n", mode.name,
                mode.eigenvalue.real(), mode.eigenvalue.imag(), mode.natural_frequency,
                mode.damping_ratio, mode.period, t2, mode.stable ? "half" : "double");
+  }
+  // B, per input (SI per rad of control, per unit of throttle), when there are inputs.
+  if (!lin.inputs.empty()) {
+    fmt::print("  B = d(state rate)/d(input):\n  {:<10}", "");
+    for (const LinearInput& in : lin.inputs) fmt::print(" {:>12}", in.name + "/" + in.unit);
+    fmt::print("\n");
+    for (int i = 0; i < linear_state_count; ++i) {
+      fmt::print("  {:<10}", linear_states[static_cast<std::size_t>(i)].name);
+      for (Eigen::Index k = 0; k < lin.B.cols(); ++k) fmt::print(" {:>12.5g}", lin.B(i, k));
+      fmt::print("\n");
+    }
   }
   return 0;
 }
@@ -48,6 +79,7 @@ void add_modes(CLI::App& app, Registry& r) {
       "linearise about trim and name the modes by their eigenvectors: short period, "
       "phugoid, roll, dutch roll, spiral");
   add_model_options(cmd, o->model);
+  add_trim_options(cmd, o->trim);
   add_altitude_option(cmd, o->altitude_ft);
   r.add(cmd, [o] { return run(*o); });
 }

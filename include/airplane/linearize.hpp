@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <string>
+#include <vector>
 
 #include "airplane/airframe.hpp"
 #include "airplane/dynamics.hpp"
@@ -39,13 +40,32 @@ enum LinearIndex : int { lin_u, lin_v, lin_w, lin_p, lin_q, lin_r, lin_phi_n, li
 using LinearMatrix = Eigen::Matrix<double, linear_state_count, linear_state_count>;
 using LinearVector = Eigen::Matrix<double, linear_state_count, 1>;
 
-/// The linear model d(dx)/dt = A dx about `reference`.
+/// The input matrix: one column per input (linearize()'s `inputs`).
+using InputMatrix = Eigen::Matrix<double, linear_state_count, Eigen::Dynamic>;
+
+/// One input of the linear model: a control of the airframe (rad) or the throttle (0 ... 1).
+struct LinearInput {
+  std::string name;  ///< the control's name, or "throttle"
+  std::string unit;  ///< "rad", or "1" for the throttle
+  int control = -1;  ///< index into Airframe::controls; -1 for the throttle
+};
+
+/// The linear model d(dx)/dt = A dx + B du about `reference` and its controls.
 struct Linearization {
   State reference;  ///< the state linearised about (a trim, heading north)
   double density;   ///< kg/m^3, held fixed
   LinearMatrix A;   ///< SI units of linear_states
+  /// d(dx)/dt per unit of each input (SI units of linear_states per rad, or per unit of
+  /// throttle), columns in the order of `inputs`.
+  InputMatrix B;
+  std::vector<LinearInput> inputs;  ///< every control of the airframe, then the throttle
+                                    ///< where it has propulsion
   double residual;  ///< |f(reference)| of the tangent dynamics: 0 at an exact equilibrium
 };
+
+/// The inputs of `airframe`'s linear model: its controls in their order, then the throttle
+/// when it has propulsion.
+std::vector<LinearInput> linear_inputs(const Airframe& airframe);
 
 /// The state at tangent offset dx from `reference`.
 State perturbed(const State& reference, const LinearVector& dx);
@@ -59,7 +79,14 @@ LinearVector tangent_rate(const Airframe& airframe, const State& reference, cons
 /// Central-difference Jacobian of tangent_rate at dx = 0, with steps of 1e-6 of each
 /// state's scale (airspeed for velocities, 1 rad/s and 1 rad otherwise), in `env`: its gravity,
 /// and its density when set, else the standard atmosphere's at the reference altitude, held
-/// there (the altitude is not a state of the linear system).
+/// there (the altitude is not a state of the linear system), and its controls (a trim's
+/// SteadyTrim::controls) held as the reference's. B: the Jacobian with respect to each input
+/// (steps of 1e-6 rad and 1e-6 of throttle), about env.controls.
+///
+/// The reference may be a steady turn (SteadyTrim::flight.state): its earth-axis angular
+/// velocity is then the turn rate about the vertical, which the attitude rows' north and east
+/// components do not see, so the eight states are steady there too (docs/equations.md,
+/// "Linearisation").
 Linearization linearize(const Airframe& airframe, const State& reference,
                         const Environment& env = {});
 

@@ -198,10 +198,16 @@ Json to_json(const Linearization& lin) {
     for (int k = 0; k < linear_state_count; ++k) row.push_back(lin.A(i, k));
     matrix.push_back(std::move(row));
   }
-  return {{"states", std::move(states)},
-          {"matrix", std::move(matrix)},
-          {"density_kg_m3", lin.density},
-          {"equilibrium_residual", lin.residual}};
+  Json inputs = Json::array(), input_matrix = Json::array();
+  for (const LinearInput& in : lin.inputs) inputs.push_back({{"name", in.name}, {"unit", in.unit}});
+  for (int i = 0; i < linear_state_count; ++i) {
+    Json row = Json::array();
+    for (Eigen::Index k = 0; k < lin.B.cols(); ++k) row.push_back(lin.B(i, k));
+    input_matrix.push_back(std::move(row));
+  }
+  return {{"states", std::move(states)},  {"matrix", std::move(matrix)},
+          {"inputs", std::move(inputs)},  {"input_matrix", std::move(input_matrix)},
+          {"density_kg_m3", lin.density}, {"equilibrium_residual", lin.residual}};
 }
 
 Json to_json(const CaseResult& c, const std::string& value_key) {

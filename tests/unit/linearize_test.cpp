@@ -81,3 +81,92 @@ TEST(Linearize, FiniteDifferencesMatchTheAnalyticJacobianOfABareBody) {
 }
 
 }  // namespace airplane::test
+
+namespace airplane::test {
+
+namespace {
+SteadyTrim controls_trim(AeroModel model, TrimTarget::Turn turn, bool level = false) {
+  AirframeSpec spec = bundled("cessna150-controls");
+  spec.aerodynamics = model;
+  TrimTarget t;
+  t.value = 83.0 * units::kt;
+  t.altitude = test_altitude_m;
+  t.level = level;
+  t.turn = turn;
+  t.turn_value = 30.0 * units::deg;
+  return trim(compile(spec), t);
+}
+}  // namespace
+
+// B against central differences of derivative() itself in each control and the throttle
+// (the attitude rows do not depend on the controls), about a straight glide, a level flight
+// and a 30 deg turn, in both aerodynamics.
+TEST(Linearize, InputMatrixMatchesFiniteDifferencesOfTheDynamics) {
+  for (AeroModel model : {AeroModel::strip, AeroModel::vortex_lattice})
+    for (const auto& [turn, level] :
+         {std::pair{TrimTarget::Turn::none, false}, std::pair{TrimTarget::Turn::none, true},
+          std::pair{TrimTarget::Turn::bank, false}}) {
+      AirframeSpec spec = bundled("cessna150-controls");
+      spec.aerodynamics = model;
+      const Airframe af = compile(spec);
+      const SteadyTrim s = controls_trim(model, turn, level);
+      Environment env;
+      env.controls = s.controls;
+      const Linearization lin = linearize(af, s.flight.state, env);
+      EXPECT_LT(lin.residual, 1e-9);  // the trim is an equilibrium of the tangent dynamics
+      ASSERT_EQ(lin.inputs.size(), af.controls.size() + 1);
+      EXPECT_EQ(lin.inputs.back().name, "throttle");
+      for (std::size_t j = 0; j < lin.inputs.size(); ++j) {
+        const double h = 1e-5;
+        Environment plus = env, minus = env;
+        if (lin.inputs[j].control < 0) {
+          plus.controls.throttle += h;
+          minus.controls.throttle -= h;
+        } else {
+          EXPECT_EQ(lin.inputs[j].name, af.controls[j]);
+          plus.controls[lin.inputs[j].control] += h;
+          minus.controls[lin.inputs[j].control] -= h;
+        }
+        const StateDerivative dp = derivative(af, s.flight.state, plus),
+                              dm = derivative(af, s.flight.state, minus);
+        LinearVector expected = LinearVector::Zero();
+        expected.segment<3>(lin_u) = (dp.v_dot_b - dm.v_dot_b) / (2.0 * h);
+        expected.segment<3>(lin_p) = (dp.omega_dot_b - dm.omega_dot_b) / (2.0 * h);
+        const LinearVector got = lin.B.col(static_cast<Eigen::Index>(j));
+        const double scale = std::max(expected.cwiseAbs().maxCoeff(), 1e-3);
+        EXPECT_LT((got - expected).cwiseAbs().maxCoeff(), 1e-5 * scale)
+            << to_string(model) << " " << lin.inputs[j].name;
+        EXPECT_EQ(got(lin_phi_n), 0.0);
+        EXPECT_EQ(got(lin_phi_e), 0.0);
+      }
+      // The elevator pitches: nose down for trailing edge down.
+      const auto elevator = std::find(af.controls.begin(), af.controls.end(), "elevator");
+      EXPECT_LT(lin.B(lin_q, elevator - af.controls.begin()), 0.0);
+    }
+}
+
+// About a steady turn the eight states are steady: the tangent dynamics vanish at the
+// reference although it rotates.
+TEST(Linearize, ASteadyTurnIsAnEquilibriumOfTheTangentDynamics) {
+  const SteadyTrim s = controls_trim(AeroModel::strip, TrimTarget::Turn::bank);
+  const Airframe af = compile(bundled("cessna150-controls"));
+  Environment env;
+  env.controls = s.controls;
+  const Linearization lin = linearize(af, s.flight.state, env);
+  EXPECT_LT(lin.residual, 1e-12);
+  EXPECT_GT(s.flight.state.omega_b.norm(), 0.1);
+  // The turn couples the longitudinal and the lateral motion.
+  EXPECT_GT(std::abs(lin.A(lin_q, lin_phi_n)) + std::abs(lin.A(lin_r, lin_w)), 0.0);
+  // Every mode is found and named.
+  EXPECT_FALSE(find_modes(af, lin).empty());
+}
+
+// An airframe without controls or propulsion has no inputs: B has no columns.
+TEST(Linearize, NoInputsNoColumns) {
+  const Airframe af = bundled_airframe();
+  const Linearization lin = linearize(af, trim(af, test_altitude_m).state);
+  EXPECT_TRUE(lin.inputs.empty());
+  EXPECT_EQ(lin.B.cols(), 0);
+}
+
+}  // namespace airplane::test

@@ -16,7 +16,8 @@ std::vector<Mode> modes_at(double dihedral, double* airspeed = nullptr) {
 // makes a's share of the eigenvector k times b's).
 struct HandModel {
   Airframe af = bundled_airframe();
-  Linearization lin{trim(af, test_altitude_m).state, 1.0, LinearMatrix::Zero(), 0.0};
+  Linearization lin{
+      trim(af, test_altitude_m).state, 1.0, LinearMatrix::Zero(), InputMatrix(), {}, 0.0};
   void pair(int a, int b, double sigma, double omega, double k) {
     lin.A(a, a) = sigma;
     lin.A(b, b) = sigma;

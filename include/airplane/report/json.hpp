@@ -40,8 +40,8 @@ Json to_json(const SteadyTrim& t);
 /// time_to_half_s, time_to_double_s, oscillatory, stable, lateral_share, and the eigenvector
 /// as {state: [re, im]} when `eigenvector`.
 Json to_json(const Mode& m, bool eigenvector = true);
-/// "states": [{name, unit, meaning}], "matrix": A (rows), "density_kg_m3",
-/// "equilibrium_residual".
+/// "states": [{name, unit, meaning}], "matrix": A (rows), "inputs": [{name, unit}],
+/// "input_matrix": B (rows: states, columns: inputs), "density_kg_m3", "equilibrium_residual".
 Json to_json(const Linearization& lin);
 /// One sweep case: `value_key` (e.g. "dihedral_deg"), ok (and error when not), spiral_per_s,
 /// spiral_fit_per_s (and fit_note when the fit is not valid), fit_window_s, r_50_rad_s,
