@@ -553,8 +553,7 @@ SteadyTrim trim(const Airframe& af, const TrimTarget& target, const Environment&
   // factor of the turn, the angle that gives it, the glide's angle -atan(C_D / C_L).
   const LiftCurve curve = lift_curve(af);
   const auto bank_for = [&](double V) {
-    return target.turn == TrimTarget::Turn::rate ? std::atan(V * target.turn_value / g)
-                                                 : p[p_bank];
+    return target.turn == TrimTarget::Turn::rate ? std::atan(V * target.turn_value / g) : p[p_bank];
   };
   const auto stall = [&](double cl_needed) {
     return RuntimeFailure(fmt::format(
@@ -708,8 +707,7 @@ SteadyTrim trim(const Airframe& af, const TrimTarget& target, const Environment&
   ev.controls = pr.controls(p);
   const StateDerivative d = derivative(af, x, ev);
   const Mat3 R_nb = x.q_nb.toRotationMatrix();
-  const Vec3 F_b =
-      af.mass * (d.v_dot_b + x.omega_b.cross(x.v_b) - g * R_nb.row(2).transpose());
+  const Vec3 F_b = af.mass * (d.v_dot_b + x.omega_b.cross(x.v_b) - g * R_nb.row(2).transpose());
   const Vec3 F_w = wind_axes_in_body(p[p_alpha], p[p_sideslip]).transpose() * F_b;
   out.load_factor = -F_w.z() / pr.W;
   out.side_force = F_w.y() / pr.W;
