@@ -166,10 +166,65 @@ py::list linear_state_names() {
   return names;
 }
 
+// The general trim's target from Python's keywords (those of `airplane trim`): nullopt when
+// no speed is given (the note's glide). Exactly one of cas_kt, alpha_deg, cl.
+struct TargetArgs {
+  std::optional<double> cas_kt, alpha_deg, cl;
+  bool level = false;
+  std::optional<double> turn_bank_deg, turn_rate_deg_s;
+  bool ignore_limits = false;
+};
+
+std::optional<TrimTarget> target_of(const TargetArgs& a, double altitude) {
+  const int speeds = (a.cas_kt ? 1 : 0) + (a.alpha_deg ? 1 : 0) + (a.cl ? 1 : 0);
+  if (speeds > 1)
+    throw InputError({"cas_kt"}, "expected one of cas_kt, alpha_deg and cl, found more than one");
+  if (a.turn_bank_deg && a.turn_rate_deg_s)
+    throw InputError({"turn_bank_deg"},
+                     "expected one of turn_bank_deg and turn_rate_deg_s, found both");
+  if (speeds == 0) {
+    if (a.level || a.turn_bank_deg || a.turn_rate_deg_s || a.ignore_limits)
+      throw InputError({a.level           ? "level"
+                        : a.ignore_limits ? "ignore_limits"
+                                          : "turn"},
+                       "expected it with the trim's speed, cas_kt, alpha_deg or cl, found none");
+    return std::nullopt;
+  }
+  TrimTarget t;
+  t.altitude = altitude;
+  if (a.cas_kt) {
+    if (!(std::isfinite(*a.cas_kt) && *a.cas_kt > 0.0))
+      throw InputError({"cas_kt"},
+                       fmt::format("expected a finite speed > 0 kt, found {}", *a.cas_kt));
+    t.speed = TrimTarget::Speed::cas;
+    t.value = *a.cas_kt * u::kt;
+  } else if (a.alpha_deg) {
+    t.speed = TrimTarget::Speed::alpha;
+    t.value = check_range(*a.alpha_deg, -89.0, 89.0, "alpha_deg", "deg") * u::deg;
+  } else {
+    if (!(std::isfinite(*a.cl) && *a.cl > 0.0))
+      throw InputError({"cl"}, fmt::format("expected a finite number > 0, found {}", *a.cl));
+    t.speed = TrimTarget::Speed::cl;
+    t.value = *a.cl;
+  }
+  t.level = a.level;
+  if (a.turn_bank_deg) {
+    t.turn = TrimTarget::Turn::bank;
+    t.turn_value = check_range(*a.turn_bank_deg, -89.0, 89.0, "turn_bank_deg", "deg") * u::deg;
+  } else if (a.turn_rate_deg_s) {
+    t.turn = TrimTarget::Turn::rate;
+    t.turn_value =
+        check_range(*a.turn_rate_deg_s, -180.0, 180.0, "turn_rate_deg_s", "deg/s") * u::deg;
+  }
+  t.enforce_limits = !a.ignore_limits;
+  return t;
+}
+
 // The trimmed glide seen from Python: SI inside, the keys' units outside.
 struct Trim {
   std::string model;
   TrimResult t;
+  std::optional<SteadyTrim> steady;  // the general trim, when it was one
 
   double altitude_ft() const { return t.altitude / u::ft; }
   double alpha_deg() const { return t.alpha / u::deg; }
@@ -180,8 +235,14 @@ struct Trim {
   double eas_kt() const { return t.eas / u::kt; }
   double q_lbf_ft2() const { return t.q / u::lbf_ft2; }
 
-  // The keys of `airplane trim --json`.
-  py::dict as_dict() const { return to_py_dict(to_json(t)); }
+  // The keys of `airplane trim --json` (with a target: of `airplane trim --cas-kt ...`).
+  py::dict as_dict() const { return to_py_dict(steady ? to_json(*steady) : to_json(t)); }
+
+  // A key of the general trim's dict, None for the note's glide.
+  py::object general(const char* key) const {
+    if (!steady) return py::none();
+    return as_dict()[key];
+  }
 
   std::string repr() const {
     return fmt::format(
@@ -304,11 +365,43 @@ class Model {
     return d;
   }
 
-  Trim trim(double altitude_ft, std::optional<double> dihedral_deg) const {
+  Trim trim(double altitude_ft, std::optional<double> dihedral_deg, const TargetArgs& args) const {
     const double h = altitude_m(altitude_ft);
+    const std::optional<TrimTarget> target = target_of(args, h);
     const Airframe af = airframe(dihedral_deg);
     py::gil_scoped_release unlocked;
-    return Trim{af.name, airplane::trim(af, h)};
+    if (!target) return Trim{af.name, airplane::trim(af, h), std::nullopt};
+    SteadyTrim s = airplane::trim(af, *target);
+    return Trim{af.name, s.flight, std::move(s)};
+  }
+
+  // The linearisation about the trim of the arguments: A and B as NumPy arrays.
+  py::dict linearize(std::optional<double> dihedral_deg, double altitude_ft,
+                     const TargetArgs& args) const {
+    const double h = altitude_m(altitude_ft);
+    const std::optional<TrimTarget> target = target_of(args, h);
+    const Airframe af = airframe(dihedral_deg);
+    Trim t;
+    Linearization lin;
+    {
+      py::gil_scoped_release unlocked;
+      t = about(af, h, target);
+      Environment env;
+      if (t.steady) env.controls = t.steady->controls;
+      lin = airplane::linearize(af, t.t.state, env);
+    }
+    py::array_t<double> A({linear_state_count, linear_state_count});
+    for (int i = 0; i < linear_state_count; ++i)
+      for (int k = 0; k < linear_state_count; ++k) A.mutable_at(i, k) = lin.A(i, k);
+    py::array_t<double> B(
+        {static_cast<py::ssize_t>(linear_state_count), static_cast<py::ssize_t>(lin.B.cols())});
+    for (int i = 0; i < linear_state_count; ++i)
+      for (Eigen::Index k = 0; k < lin.B.cols(); ++k) B.mutable_at(i, k) = lin.B(i, k);
+    py::list inputs;
+    for (const LinearInput& in : lin.inputs) inputs.append(in.name);
+    return py::dict("A"_a = A, "B"_a = B, "states"_a = linear_state_names(), "inputs"_a = inputs,
+                    "trim"_a = t.as_dict(), "density_kg_m3"_a = lin.density,
+                    "equilibrium_residual"_a = lin.residual);
   }
 
   py::dict simulate(std::optional<double> dihedral_deg, double sideslip_deg, double dt,
@@ -351,14 +444,18 @@ class Model {
     return out;
   }
 
-  py::list modes(std::optional<double> dihedral_deg, double altitude_ft) const {
+  py::list modes(std::optional<double> dihedral_deg, double altitude_ft,
+                 const TargetArgs& args) const {
     const double h = altitude_m(altitude_ft);
+    const std::optional<TrimTarget> target = target_of(args, h);
     const Airframe af = airframe(dihedral_deg);
     std::vector<Mode> found;
     {
       py::gil_scoped_release unlocked;
-      const TrimResult t = airplane::trim(af, h);
-      found = find_modes(af, linearize(af, t.state));
+      const Trim t = about(af, h, target);
+      Environment env;
+      if (t.steady) env.controls = t.steady->controls;
+      found = find_modes(af, airplane::linearize(af, t.t.state, env));
     }
     return modes_list(found, true);
   }
@@ -398,6 +495,13 @@ class Model {
   }
 
  private:
+  // The note's glide, or the general trim of `target`.
+  static Trim about(const Airframe& af, double altitude, const std::optional<TrimTarget>& target) {
+    if (!target) return Trim{af.name, airplane::trim(af, altitude), std::nullopt};
+    SteadyTrim s = airplane::trim(af, *target);
+    return Trim{af.name, s.flight, std::move(s)};
+  }
+
   // The airframe compiled with the wing dihedral replaced, when given.
   Airframe airframe(std::optional<double> dihedral_deg) const {
     return compile(dihedral_deg ? edited(spec_, dihedral_edits_of(check_dihedral(*dihedral_deg)))
@@ -503,8 +607,29 @@ void define_module(py::module_& m) {
           "residual", [](const Trim& t) { return t.t.residual; },
           "max(|sum F| / W, |sum M| / (W c_ref)) at the trimmed state: 0 for "
           "an exact trim.")
+      .def_property_readonly(
+          "controls_deg", [](const Trim& t) { return t.general("controls_deg"); },
+          "General trim: every control's deflection, deg (dict name: deg); None for the glide.")
+      .def_property_readonly(
+          "throttle", [](const Trim& t) { return t.general("throttle"); },
+          "General trim: the throttle, 0 ... 1, where the model has propulsion; else None.")
+      .def_property_readonly(
+          "load_factor", [](const Trim& t) { return t.general("load_factor"); },
+          "General trim: lift over weight; None for the glide.")
+      .def_property_readonly(
+          "bank_deg", [](const Trim& t) { return t.general("bank_deg"); },
+          "General trim: bank about the flight path, deg; None for the glide.")
+      .def_property_readonly(
+          "residuals", [](const Trim& t) { return t.general("residuals"); },
+          "General trim: the equations' residuals (dict name: value); None for the glide.")
+      .def_property_readonly(
+          "within_limits", [](const Trim& t) { return t.general("within_limits"); },
+          "General trim: whether every control is within its travel; None for the glide.")
       .def("as_dict", &Trim::as_dict,
-           "All attributes as a dict, with the keys of `airplane trim --json`.")
+           "All attributes as a dict, with the keys of `airplane trim --json` (with a target:\n"
+           "also controls_deg, control_limits_deg, throttle, load_factor, bank_deg, roll_deg,\n"
+           "turn_rate_deg_s, sideslip_deg, side_force_per_weight, unknowns, residuals,\n"
+           "within_limits, iterations).")
       .def("__repr__", &Trim::repr);
 
   py::class_<Model>(m, "Model",
@@ -539,20 +664,105 @@ void define_module(py::module_& m) {
            "    panel_count, mass_count, surfaces (list of dicts), controls (list of dicts:\n"
            "    name, panels), thrust (list of dicts: name, position_ft and from_cg_ft and\n"
            "    direction as NumPy arrays, static_thrust_lbf, zero_thrust_speed_kt).")
-      .def("trim", &Model::trim, py::arg("altitude_ft") = default_altitude_ft,
-           py::arg("dihedral_deg") = py::none(),
-           "The steady, straight, wings-level power-off glide.\n\n"
-           "Parameters\n"
-           "----------\n"
-           "altitude_ft : float\n"
-           "    Geometric altitude, ft (-16404 ... 262467, the standard atmosphere's range).\n"
-           "dihedral_deg : float or None\n"
-           "    Wing dihedral, deg (-90 ... 90), replacing the model file's (None: the file's).\n\n"
-           "Returns\n"
-           "-------\n"
-           "Trim\n"
-           "    alpha_deg, gamma_deg, theta_deg, cas_kt, tas_kt, eas_kt, cl, cd, residual, ...\n\n"
-           "Raises RuntimeFailure (a RuntimeError) when no steady glide exists.")
+      .def(
+          "trim",
+          [](const Model& self, double altitude_ft, std::optional<double> dihedral_deg,
+             std::optional<double> cas_kt, std::optional<double> alpha_deg,
+             std::optional<double> cl, bool level, std::optional<double> turn_bank_deg,
+             std::optional<double> turn_rate_deg_s, bool ignore_limits) {
+            return self.trim(
+                altitude_ft, dihedral_deg,
+                {cas_kt, alpha_deg, cl, level, turn_bank_deg, turn_rate_deg_s, ignore_limits});
+          },
+          py::arg("altitude_ft") = default_altitude_ft, py::arg("dihedral_deg") = py::none(),
+          py::kw_only(), py::arg("cas_kt") = py::none(), py::arg("alpha_deg") = py::none(),
+          py::arg("cl") = py::none(), py::arg("level") = false,
+          py::arg("turn_bank_deg") = py::none(), py::arg("turn_rate_deg_s") = py::none(),
+          py::arg("ignore_limits") = false,
+          "The steady, straight, wings-level power-off glide; with cas_kt, alpha_deg or cl\n"
+          "the general trim of `airplane trim --cas-kt ...` (docs/equations.md, 'General\n"
+          "trim'): gliding or level, straight or in a coordinated turn, with the controls\n"
+          "named elevator (and aileron, rudder) and the throttle as unknowns.\n\n"
+          "Parameters\n"
+          "----------\n"
+          "altitude_ft : float\n"
+          "    Geometric altitude, ft (-16404 ... 262467, the standard atmosphere's range).\n"
+          "dihedral_deg : float or None\n"
+          "    Wing dihedral, deg (-90 ... 90), replacing the model file's (None: the file's).\n"
+          "cas_kt : float or None\n"
+          "    Keyword only; at most one of cas_kt, alpha_deg, cl: the trim's calibrated\n"
+          "    airspeed, kt (> 0).\n"
+          "alpha_deg : float or None\n"
+          "    The trim's body angle of attack, deg.\n"
+          "cl : float or None\n"
+          "    The trim's lift coefficient (> 0).\n"
+          "level : bool\n"
+          "    Level flight (the throttle an unknown; needs propulsion) instead of the glide.\n"
+          "turn_bank_deg : float or None\n"
+          "    A steady coordinated turn by its bank about the flight path, deg, positive to\n"
+          "    the right.\n"
+          "turn_rate_deg_s : float or None\n"
+          "    A steady coordinated turn by its rate, deg/s, positive to the right.\n"
+          "ignore_limits : bool\n"
+          "    Return a trim beyond the controls' travel (within_limits False) instead of\n"
+          "    raising.\n\n"
+          "Returns\n"
+          "-------\n"
+          "Trim\n"
+          "    alpha_deg, gamma_deg, theta_deg, cas_kt, tas_kt, eas_kt, cl, cd, residual, ...;\n"
+          "    with a target also controls_deg, throttle, load_factor, bank_deg, residuals,\n"
+          "    within_limits; as_dict() has every key of `airplane trim --json`.\n\n"
+          "Raises RuntimeFailure (a RuntimeError) when no steady flight exists (saying why:\n"
+          "stall, a control at its stop, not enough power, no convergence); InputError when\n"
+          "the model lacks a control the trim needs.")
+      .def(
+          "linearize",
+          [](const Model& self, std::optional<double> dihedral_deg, double altitude_ft,
+             std::optional<double> cas_kt, std::optional<double> alpha_deg,
+             std::optional<double> cl, bool level, std::optional<double> turn_bank_deg,
+             std::optional<double> turn_rate_deg_s, bool ignore_limits) {
+            return self.linearize(
+                dihedral_deg, altitude_ft,
+                {cas_kt, alpha_deg, cl, level, turn_bank_deg, turn_rate_deg_s, ignore_limits});
+          },
+          py::arg("dihedral_deg") = py::none(), py::arg("altitude_ft") = default_altitude_ft,
+          py::kw_only(), py::arg("cas_kt") = py::none(), py::arg("alpha_deg") = py::none(),
+          py::arg("cl") = py::none(), py::arg("level") = false,
+          py::arg("turn_bank_deg") = py::none(), py::arg("turn_rate_deg_s") = py::none(),
+          py::arg("ignore_limits") = false,
+          "The linear model d(dx)/dt = A dx + B du about the trim (the glide, or the general\n"
+          "trim of the keywords, as trim() takes them), like `airplane modes --json`.\n\n"
+          "Parameters\n"
+          "----------\n"
+          "dihedral_deg : float or None\n"
+          "    Wing dihedral, deg, replacing the model file's (None: the file's).\n"
+          "altitude_ft : float\n"
+          "    Altitude of the trim, ft.\n"
+          "cas_kt : float or None\n"
+          "    Keyword only; at most one of cas_kt, alpha_deg, cl: the trim's calibrated\n"
+          "    airspeed, kt (> 0).\n"
+          "alpha_deg : float or None\n"
+          "    The trim's body angle of attack, deg.\n"
+          "cl : float or None\n"
+          "    The trim's lift coefficient (> 0).\n"
+          "level : bool\n"
+          "    Level flight (the throttle an unknown; needs propulsion) instead of the glide.\n"
+          "turn_bank_deg : float or None\n"
+          "    A steady coordinated turn by its bank about the flight path, deg, positive to\n"
+          "    the right.\n"
+          "turn_rate_deg_s : float or None\n"
+          "    A steady coordinated turn by its rate, deg/s, positive to the right.\n"
+          "ignore_limits : bool\n"
+          "    Return a trim beyond the controls' travel (within_limits False) instead of\n"
+          "    raising.\n"
+          "\n"
+          "Returns\n"
+          "-------\n"
+          "dict\n"
+          "    A (8x8 NumPy array, SI units of linear_states), B (8 x inputs: per rad of each\n"
+          "    control, per unit of throttle), states (the 8 names), inputs (the controls'\n"
+          "    names, then 'throttle' where there is propulsion), trim (dict),\n"
+          "    density_kg_m3, equilibrium_residual.")
       .def("simulate", &Model::simulate, py::arg("dihedral_deg") = py::none(),
            py::arg("sideslip_deg") = 1.0, py::arg("dt") = 0.01, py::arg("duration") = 100.0,
            py::arg("integrator") = "euler", py::arg("every") = 1,
@@ -584,24 +794,55 @@ void define_module(py::module_& m) {
            "    beta_deg, tas_kt, cas_kt, altitude_ft, x_ft, y_ft, u_ft_s, v_ft_s, w_ft_s.\n"
            "    A flight that stops early (at the ground, say) returns the history up to the\n"
            "    stop and warns (RuntimeWarning) why.")
-      .def("modes", &Model::modes, py::arg("dihedral_deg") = py::none(),
-           py::arg("altitude_ft") = default_altitude_ft,
-           "Linearises about the trimmed glide and names the modes by their eigenvectors.\n\n"
-           "Parameters\n"
-           "----------\n"
-           "dihedral_deg : float or None\n"
-           "    Wing dihedral, deg, replacing the model file's (None: the file's).\n"
-           "altitude_ft : float\n"
-           "    Altitude of the glide, ft.\n\n"
-           "Returns\n"
-           "-------\n"
-           "list of dict\n"
-           "    In the order short_period, phugoid, roll, dutch_roll, spiral (then any\n"
-           "    other), each with name, eigenvalue (complex, 1/s; for an oscillation the\n"
-           "    member with imag > 0), real_per_s, imag_rad_s, natural_frequency_rad_s,\n"
-           "    damping_ratio, period_s, time_to_half_s, time_to_double_s (NaN when not\n"
-           "    applicable), oscillatory, stable, lateral_share, eigenvector (complex NumPy\n"
-           "    array of 8, in the units of linear_states) and states (its 8 state names).")
+      .def(
+          "modes",
+          [](const Model& self, std::optional<double> dihedral_deg, double altitude_ft,
+             std::optional<double> cas_kt, std::optional<double> alpha_deg,
+             std::optional<double> cl, bool level, std::optional<double> turn_bank_deg,
+             std::optional<double> turn_rate_deg_s, bool ignore_limits) {
+            return self.modes(
+                dihedral_deg, altitude_ft,
+                {cas_kt, alpha_deg, cl, level, turn_bank_deg, turn_rate_deg_s, ignore_limits});
+          },
+          py::arg("dihedral_deg") = py::none(), py::arg("altitude_ft") = default_altitude_ft,
+          py::kw_only(), py::arg("cas_kt") = py::none(), py::arg("alpha_deg") = py::none(),
+          py::arg("cl") = py::none(), py::arg("level") = false,
+          py::arg("turn_bank_deg") = py::none(), py::arg("turn_rate_deg_s") = py::none(),
+          py::arg("ignore_limits") = false,
+          "Linearises about the trimmed glide (or the general trim of the keywords, as\n"
+          "trim() takes them) and names the modes by their eigenvectors.\n\n"
+          "Parameters\n"
+          "----------\n"
+          "dihedral_deg : float or None\n"
+          "    Wing dihedral, deg, replacing the model file's (None: the file's).\n"
+          "altitude_ft : float\n"
+          "    Altitude of the glide, ft.\n"
+          "cas_kt : float or None\n"
+          "    Keyword only; at most one of cas_kt, alpha_deg, cl: the trim's calibrated\n"
+          "    airspeed, kt (> 0).\n"
+          "alpha_deg : float or None\n"
+          "    The trim's body angle of attack, deg.\n"
+          "cl : float or None\n"
+          "    The trim's lift coefficient (> 0).\n"
+          "level : bool\n"
+          "    Level flight (the throttle an unknown; needs propulsion) instead of the glide.\n"
+          "turn_bank_deg : float or None\n"
+          "    A steady coordinated turn by its bank about the flight path, deg, positive to\n"
+          "    the right.\n"
+          "turn_rate_deg_s : float or None\n"
+          "    A steady coordinated turn by its rate, deg/s, positive to the right.\n"
+          "ignore_limits : bool\n"
+          "    Return a trim beyond the controls' travel (within_limits False) instead of\n"
+          "    raising.\n\n"
+          "Returns\n"
+          "-------\n"
+          "list of dict\n"
+          "    In the order short_period, phugoid, roll, dutch_roll, spiral (then any\n"
+          "    other), each with name, eigenvalue (complex, 1/s; for an oscillation the\n"
+          "    member with imag > 0), real_per_s, imag_rad_s, natural_frequency_rad_s,\n"
+          "    damping_ratio, period_s, time_to_half_s, time_to_double_s (NaN when not\n"
+          "    applicable), oscillatory, stable, lateral_share, eigenvector (complex NumPy\n"
+          "    array of 8, in the units of linear_states) and states (its 8 state names).")
       .def("sweep", &Model::sweep, py::arg("dihedral_deg") = py::make_tuple(0.0, 8.0, 1.0),
            py::arg("threads") = 0, py::arg("altitude_ft") = default_altitude_ft,
            "The note's study for a range of wing dihedral angles (its Fig. 4): for each, trim,\n"

@@ -397,3 +397,31 @@ def test_everything_has_a_docstring_naming_its_parameters():
     for name in ["alpha_deg", "gamma_deg", "theta_deg", "cas_kt", "tas_kt", "eas_kt", "cl", "cd",
                  "residual"]:
         assert getattr(airplane.Trim, name).__doc__, name
+
+
+def test_general_trim_returns_what_the_cli_returns():
+    m = airplane.load("cessna150-controls")
+    t = m.trim(cas_kt=83, turn_bank_deg=30)
+    cli = json.loads(subprocess.run(
+        [BIN, "trim", "cessna150-controls", "--cas-kt", "83", "--turn-bank-deg", "30", "--json"],
+        capture_output=True, text=True, check=True).stdout)
+    d = t.as_dict()
+    for key in ("alpha_deg", "gamma_deg", "load_factor", "bank_deg", "throttle"):
+        assert d[key] == pytest.approx(cli[key], rel=1e-9, abs=1e-12), key
+    assert t.controls_deg.keys() == cli["controls_deg"].keys()
+    assert t.within_limits is True
+    assert m.trim().controls_deg is None  # the note's glide has no general keys
+    with pytest.raises(airplane.InputError, match="more than one"):
+        m.trim(cas_kt=80, cl=0.5)
+
+
+def test_linearize_gives_a_and_b_as_arrays():
+    m = airplane.load("cessna150-controls")
+    lin = m.linearize(cl=0.6, altitude_ft=0)
+    assert lin["A"].shape == (8, 8)
+    assert lin["B"].shape == (8, 4)
+    assert lin["inputs"] == ["aileron", "elevator", "rudder", "throttle"]
+    assert lin["equilibrium_residual"] < 1e-9
+    assert lin["B"][4, 1] < 0  # elevator trailing edge down pitches nose down
+    names = [x["name"] for x in m.modes(cas_kt=83, turn_bank_deg=20)]
+    assert "spiral" in names
