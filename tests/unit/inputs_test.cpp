@@ -231,9 +231,10 @@ type = "step"
 start_s = 1.0
 amplitude_deg = 1.0
 )";
-  EXPECT_THAT(input_error_of([&] { schedule_of(text); }),
-              HasSubstr("inputs.toml:9:11: input 2: control: expected one of the controls of the "
-                        "model cessna150-controls (aileron, elevator, rudder, throttle), found 'elevatr'"));
+  EXPECT_THAT(
+      input_error_of([&] { schedule_of(text); }),
+      HasSubstr("inputs.toml:9:11: input 2: control: expected one of the controls of the "
+                "model cessna150-controls (aileron, elevator, rudder, throttle), found 'elevatr'"));
   const Airframe plain = bundled_airframe("cessna150");
   EXPECT_THAT(input_error_of([&] { compile_schedule(plain, parse_inputs(text, "inputs.toml")); }),
               HasSubstr("inputs.toml:3:11: input 1: control: expected a control of the model, "
@@ -281,15 +282,17 @@ amplitude = -0.5
               HasSubstr("i.toml:2:11: input 1: control: expected a control of the model, found "
                         "'throttle'; the model cessna150 has no thrust items"));
   EXPECT_THAT(input_error_of([&] {
-                parse_inputs("[[input]]\ncontrol = \"throttle\"\ntype = \"step\"\nstart_s = "
-                             "1\namplitude_deg = 0.1\n",
-                             "i.toml");
+                parse_inputs(
+                    "[[input]]\ncontrol = \"throttle\"\ntype = \"step\"\nstart_s = "
+                    "1\namplitude_deg = 0.1\n",
+                    "i.toml");
               }),
               HasSubstr("input 1: missing key amplitude (a fraction of full power)"));
   EXPECT_THAT(input_error_of([&] {
-                parse_inputs("[[input]]\ncontrol = \"throttle\"\ntype = \"step\"\nstart_s = "
-                             "1\namplitude = 2\n",
-                             "i.toml");
+                parse_inputs(
+                    "[[input]]\ncontrol = \"throttle\"\ntype = \"step\"\nstart_s = "
+                    "1\namplitude = 2\n",
+                    "i.toml");
               }),
               HasSubstr("i.toml:5:13: input 1: amplitude: expected a value within -1 ... 1 (of "
                         "full power), found 2"));
