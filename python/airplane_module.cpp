@@ -10,6 +10,7 @@
 #include <pybind11/stl.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <complex>
 #include <cstdlib>
@@ -51,6 +52,62 @@ double altitude_m(double altitude_ft) {
 
 double check_dihedral(double dihedral_deg) {
   return check_range(dihedral_deg, -90.0, 90.0, "dihedral_deg", "deg");
+}
+
+// ---- Pilot inputs: a file, or dicts with a file's keys ----
+
+// A Python value as TOML: strings as JSON string literals (valid TOML basic strings), numbers,
+// booleans, and lists of them.
+std::string toml_value(const py::handle& v, const std::string& key) {
+  if (py::isinstance<py::bool_>(v)) return v.cast<bool>() ? "true" : "false";
+  if (py::isinstance<py::int_>(v)) return fmt::format("{}", v.cast<long long>());
+  if (py::isinstance<py::float_>(v)) return fmt::format("{:.17g}", v.cast<double>());
+  if (py::isinstance<py::str>(v)) return Json(v.cast<std::string>()).dump();
+  if (py::isinstance<py::list>(v) || py::isinstance<py::tuple>(v)) {
+    std::string out = "[";
+    for (const py::handle& e : v) out += (out.size() > 1 ? ", " : "") + toml_value(e, key);
+    return out + "]";
+  }
+  throw InputError(
+      {"inputs"},
+      fmt::format("{}: expected a number, a string or a list, found a "
+                  "Python {}",
+                  key, py::str(py::type::handle_of(v).attr("__name__")).cast<std::string>()));
+}
+
+// The inputs of `inputs`: a path (str or os.PathLike) to an inputs file, or a list of dicts
+// with the file's keys, one per [[input]] (read by the same reader: the same checks, reported
+// as "inputs: input N: key: ...").
+std::vector<InputSpec> inputs_of(const py::object& inputs) {
+  if (!py::isinstance<py::list>(inputs) && !py::isinstance<py::tuple>(inputs)) {
+    const py::object os = py::module_::import("os");
+    return read_inputs_file(py::str(os.attr("fspath")(inputs)).cast<std::string>());
+  }
+  std::string text;
+  for (const py::handle& item : inputs) {
+    if (!py::isinstance<py::dict>(item))
+      throw InputError({"inputs"},
+                       "expected a list of dicts, one per input, found an item "
+                       "that is not a dict");
+    text += "[[input]]\n";
+    for (const auto& [k, v] : item.cast<py::dict>()) {
+      const std::string key = py::str(k).cast<std::string>();
+      const bool bare = !key.empty() && std::all_of(key.begin(), key.end(), [](char c) {
+        return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
+      });
+      text += (bare ? key : Json(key).dump()) + " = " + toml_value(v, key) + "\n";
+    }
+  }
+  if (text.empty()) return {};
+  // No lines in the messages: the text is the dicts'.
+  std::vector<InputSpec> specs;
+  try {
+    specs = parse_inputs(text, "inputs");
+  } catch (const InputError& e) {
+    throw InputError({"inputs"}, e.detail());
+  }
+  for (InputSpec& in : specs) in.where = in.control_where = {"inputs"};
+  return specs;
 }
 
 // ---- Finding the bundled models ----
@@ -166,10 +223,65 @@ py::list linear_state_names() {
   return names;
 }
 
+// The general trim's target from Python's keywords (those of `airplane trim`): nullopt when
+// no speed is given (the note's glide). Exactly one of cas_kt, alpha_deg, cl.
+struct TargetArgs {
+  std::optional<double> cas_kt, alpha_deg, cl;
+  bool level = false;
+  std::optional<double> turn_bank_deg, turn_rate_deg_s;
+  bool ignore_limits = false;
+};
+
+std::optional<TrimTarget> target_of(const TargetArgs& a, double altitude) {
+  const int speeds = (a.cas_kt ? 1 : 0) + (a.alpha_deg ? 1 : 0) + (a.cl ? 1 : 0);
+  if (speeds > 1)
+    throw InputError({"cas_kt"}, "expected one of cas_kt, alpha_deg and cl, found more than one");
+  if (a.turn_bank_deg && a.turn_rate_deg_s)
+    throw InputError({"turn_bank_deg"},
+                     "expected one of turn_bank_deg and turn_rate_deg_s, found both");
+  if (speeds == 0) {
+    if (a.level || a.turn_bank_deg || a.turn_rate_deg_s || a.ignore_limits)
+      throw InputError({a.level           ? "level"
+                        : a.ignore_limits ? "ignore_limits"
+                                          : "turn"},
+                       "expected it with the trim's speed, cas_kt, alpha_deg or cl, found none");
+    return std::nullopt;
+  }
+  TrimTarget t;
+  t.altitude = altitude;
+  if (a.cas_kt) {
+    if (!(std::isfinite(*a.cas_kt) && *a.cas_kt > 0.0))
+      throw InputError({"cas_kt"},
+                       fmt::format("expected a finite speed > 0 kt, found {}", *a.cas_kt));
+    t.speed = TrimTarget::Speed::cas;
+    t.value = *a.cas_kt * u::kt;
+  } else if (a.alpha_deg) {
+    t.speed = TrimTarget::Speed::alpha;
+    t.value = check_range(*a.alpha_deg, -89.0, 89.0, "alpha_deg", "deg") * u::deg;
+  } else {
+    if (!(std::isfinite(*a.cl) && *a.cl > 0.0))
+      throw InputError({"cl"}, fmt::format("expected a finite number > 0, found {}", *a.cl));
+    t.speed = TrimTarget::Speed::cl;
+    t.value = *a.cl;
+  }
+  t.level = a.level;
+  if (a.turn_bank_deg) {
+    t.turn = TrimTarget::Turn::bank;
+    t.turn_value = check_range(*a.turn_bank_deg, -89.0, 89.0, "turn_bank_deg", "deg") * u::deg;
+  } else if (a.turn_rate_deg_s) {
+    t.turn = TrimTarget::Turn::rate;
+    t.turn_value =
+        check_range(*a.turn_rate_deg_s, -180.0, 180.0, "turn_rate_deg_s", "deg/s") * u::deg;
+  }
+  t.enforce_limits = !a.ignore_limits;
+  return t;
+}
+
 // The trimmed glide seen from Python: SI inside, the keys' units outside.
 struct Trim {
   std::string model;
   TrimResult t;
+  std::optional<SteadyTrim> steady;  // the general trim, when it was one
 
   double altitude_ft() const { return t.altitude / u::ft; }
   double alpha_deg() const { return t.alpha / u::deg; }
@@ -180,8 +292,14 @@ struct Trim {
   double eas_kt() const { return t.eas / u::kt; }
   double q_lbf_ft2() const { return t.q / u::lbf_ft2; }
 
-  // The keys of `airplane trim --json`.
-  py::dict as_dict() const { return to_py_dict(to_json(t)); }
+  // The keys of `airplane trim --json` (with a target: of `airplane trim --cas-kt ...`).
+  py::dict as_dict() const { return to_py_dict(steady ? to_json(*steady) : to_json(t)); }
+
+  // A key of the general trim's dict, None for the note's glide.
+  py::object general(const char* key) const {
+    if (!steady) return py::none();
+    return as_dict()[key];
+  }
 
   std::string repr() const {
     return fmt::format(
@@ -306,18 +424,56 @@ class Model {
     return d;
   }
 
-  Trim trim(double altitude_ft, std::optional<double> dihedral_deg) const {
+  Trim trim(double altitude_ft, std::optional<double> dihedral_deg, const TargetArgs& args) const {
     const double h = altitude_m(altitude_ft);
+    const std::optional<TrimTarget> target = target_of(args, h);
     const Airframe af = airframe(dihedral_deg);
     py::gil_scoped_release unlocked;
-    return Trim{af.name, airplane::trim(af, h)};
+    if (!target) return Trim{af.name, airplane::trim(af, h), std::nullopt};
+    SteadyTrim s = airplane::trim(af, *target);
+    return Trim{af.name, s.flight, std::move(s)};
   }
 
-  py::dict simulate(std::optional<double> dihedral_deg, double sideslip_deg, double dt,
-                    double duration, const std::string& integrator, long long every,
-                    double altitude_ft) const {
+  // The linearisation about the trim of the arguments: A and B as NumPy arrays.
+  py::dict linearize(std::optional<double> dihedral_deg, double altitude_ft,
+                     const TargetArgs& args) const {
     const double h = altitude_m(altitude_ft);
-    const double beta = check_range(sideslip_deg, -90.0, 90.0, "sideslip_deg", "deg") * u::deg;
+    const std::optional<TrimTarget> target = target_of(args, h);
+    const Airframe af = airframe(dihedral_deg);
+    Trim t;
+    Linearization lin;
+    {
+      py::gil_scoped_release unlocked;
+      t = about(af, h, target);
+      Environment env;
+      if (t.steady) env.controls = t.steady->controls;
+      lin = airplane::linearize(af, t.t.state, env);
+    }
+    py::array_t<double> A({linear_state_count, linear_state_count});
+    for (int i = 0; i < linear_state_count; ++i)
+      for (int k = 0; k < linear_state_count; ++k) A.mutable_at(i, k) = lin.A(i, k);
+    py::array_t<double> B(
+        {static_cast<py::ssize_t>(linear_state_count), static_cast<py::ssize_t>(lin.B.cols())});
+    for (int i = 0; i < linear_state_count; ++i)
+      for (Eigen::Index k = 0; k < lin.B.cols(); ++k) B.mutable_at(i, k) = lin.B(i, k);
+    py::list inputs;
+    for (const LinearInput& in : lin.inputs) inputs.append(in.name);
+    return py::dict("A"_a = A, "B"_a = B, "states"_a = linear_state_names(), "inputs"_a = inputs,
+                    "trim"_a = t.as_dict(), "density_kg_m3"_a = lin.density,
+                    "equilibrium_residual"_a = lin.residual);
+  }
+
+  py::dict simulate(std::optional<double> dihedral_deg, std::optional<double> sideslip_deg,
+                    double dt, double duration, const std::string& integrator, long long every,
+                    double altitude_ft, const py::object& inputs,
+                    std::optional<double> bank_deg) const {
+    const double h = altitude_m(altitude_ft);
+    // As the command line: the note's 1 deg of sideslip, none for a bank release unless given.
+    const double beta = check_range(sideslip_deg.value_or(bank_deg ? 0.0 : 1.0), -90.0, 90.0,
+                                    "sideslip_deg", "deg") *
+                        u::deg;
+    const double phi =
+        bank_deg ? check_range(*bank_deg, -90.0, 90.0, "bank_deg", "deg") * u::deg : 0.0;
     const std::optional<Method> method = method_from_name(integrator);
     if (!method)
       throw InputError({"integrator"},
@@ -328,13 +484,23 @@ class Model {
     f.duration = duration;
     f.every = every;
     const Airframe af = airframe(dihedral_deg);
+    ControlSchedule schedule;
+    if (!inputs.is_none()) schedule = compile_schedule(af, inputs_of(inputs));
+    f.schedule = &schedule;
 
-    // Fly without the GIL, keeping each column in a vector of its own.
-    std::vector<std::vector<double>> columns(flight_columns.size());
+    // Fly without the GIL, keeping each column in a vector of its own: the state's, then the
+    // controls' deflections as applied.
+    const std::size_t n_state = flight_columns.size(), n_controls = af.controls.size();
+    const bool throttle = airplane::has_propulsion(af);
+    const std::vector<std::string> control_names = control_columns(af.controls, throttle);
+    const std::size_t n_extra = control_names.size();
+    std::vector<std::vector<double>> columns(n_state + n_extra);
+    std::vector<double> deflections(n_extra);
     FlightResult r;
     {
       py::gil_scoped_release unlocked;
-      const State x0 = with_sideslip(airplane::trim(af, h), beta);
+      State x0 = with_sideslip(airplane::trim(af, h), beta);
+      if (bank_deg) x0 = with_bank(x0, phi);
       if (std::isfinite(dt) && dt > 0.0 && std::isfinite(duration) && every >= 1) {
         const double rows = std::ceil(duration / dt / static_cast<double>(every)) + 2.0;
         for (auto& c : columns) c.reserve(static_cast<std::size_t>(std::min(rows, 1048576.0)));
@@ -342,25 +508,34 @@ class Model {
       r = fly(af, x0, f, [&](double t, const State& x) {
         const auto row = flight_row(t, x);
         for (std::size_t i = 0; i < row.size(); ++i) columns[i].push_back(row[i]);
+        control_row(controls_at(schedule, f.environment.controls, t), n_controls, throttle,
+                    deflections);
+        for (std::size_t i = 0; i < n_extra; ++i) columns[n_state + i].push_back(deflections[i]);
       });
     }
     py::dict out;
-    for (std::size_t i = 0; i < flight_columns.size(); ++i)
+    for (std::size_t i = 0; i < n_state; ++i)
       out[flight_columns[i]] = to_numpy(std::move(columns[i]));
+    for (std::size_t i = 0; i < n_extra; ++i)
+      out[py::str(control_names[i])] = to_numpy(std::move(columns[n_state + i]));
     // A flight that stopped early keeps its history up to the stop, with a warning.
     if (!r.ok() && PyErr_WarnEx(PyExc_RuntimeWarning, r.message.c_str(), 1) != 0)
       throw py::error_already_set();
     return out;
   }
 
-  py::list modes(std::optional<double> dihedral_deg, double altitude_ft) const {
+  py::list modes(std::optional<double> dihedral_deg, double altitude_ft,
+                 const TargetArgs& args) const {
     const double h = altitude_m(altitude_ft);
+    const std::optional<TrimTarget> target = target_of(args, h);
     const Airframe af = airframe(dihedral_deg);
     std::vector<Mode> found;
     {
       py::gil_scoped_release unlocked;
-      const TrimResult t = airplane::trim(af, h);
-      found = find_modes(af, linearize(af, t.state));
+      const Trim t = about(af, h, target);
+      Environment env;
+      if (t.steady) env.controls = t.steady->controls;
+      found = find_modes(af, airplane::linearize(af, t.t.state, env));
     }
     return modes_list(found, true);
   }
@@ -473,6 +648,13 @@ class Model {
   }
 
  private:
+  // The note's glide, or the general trim of `target`.
+  static Trim about(const Airframe& af, double altitude, const std::optional<TrimTarget>& target) {
+    if (!target) return Trim{af.name, airplane::trim(af, altitude), std::nullopt};
+    SteadyTrim s = airplane::trim(af, *target);
+    return Trim{af.name, s.flight, std::move(s)};
+  }
+
   // The airframe compiled with the wing dihedral replaced, when given.
   Airframe airframe(std::optional<double> dihedral_deg) const {
     return compile(dihedral_deg ? edited(spec_, dihedral_edits_of(check_dihedral(*dihedral_deg)))
@@ -578,8 +760,29 @@ void define_module(py::module_& m) {
           "residual", [](const Trim& t) { return t.t.residual; },
           "max(|sum F| / W, |sum M| / (W c_ref)) at the trimmed state: 0 for "
           "an exact trim.")
+      .def_property_readonly(
+          "controls_deg", [](const Trim& t) { return t.general("controls_deg"); },
+          "General trim: every control's deflection, deg (dict name: deg); None for the glide.")
+      .def_property_readonly(
+          "throttle", [](const Trim& t) { return t.general("throttle"); },
+          "General trim: the throttle, 0 ... 1, where the model has propulsion; else None.")
+      .def_property_readonly(
+          "load_factor", [](const Trim& t) { return t.general("load_factor"); },
+          "General trim: lift over weight; None for the glide.")
+      .def_property_readonly(
+          "bank_deg", [](const Trim& t) { return t.general("bank_deg"); },
+          "General trim: bank about the flight path, deg; None for the glide.")
+      .def_property_readonly(
+          "residuals", [](const Trim& t) { return t.general("residuals"); },
+          "General trim: the equations' residuals (dict name: value); None for the glide.")
+      .def_property_readonly(
+          "within_limits", [](const Trim& t) { return t.general("within_limits"); },
+          "General trim: whether every control is within its travel; None for the glide.")
       .def("as_dict", &Trim::as_dict,
-           "All attributes as a dict, with the keys of `airplane trim --json`.")
+           "All attributes as a dict, with the keys of `airplane trim --json` (with a target:\n"
+           "also controls_deg, control_limits_deg, throttle, load_factor, bank_deg, roll_deg,\n"
+           "turn_rate_deg_s, sideslip_deg, side_force_per_weight, unknowns, residuals,\n"
+           "within_limits, iterations).")
       .def("__repr__", &Trim::repr);
 
   py::class_<Model>(m, "Model",
@@ -614,24 +817,110 @@ void define_module(py::module_& m) {
            "    panel_count, mass_count, surfaces (list of dicts), controls (list of dicts:\n"
            "    name, panels), thrust (list of dicts: name, position_ft and from_cg_ft and\n"
            "    direction as NumPy arrays, static_thrust_lbf, zero_thrust_speed_kt).")
-      .def("trim", &Model::trim, py::arg("altitude_ft") = default_altitude_ft,
-           py::arg("dihedral_deg") = py::none(),
-           "The steady, straight, wings-level power-off glide.\n\n"
-           "Parameters\n"
-           "----------\n"
-           "altitude_ft : float\n"
-           "    Geometric altitude, ft (-16404 ... 262467, the standard atmosphere's range).\n"
-           "dihedral_deg : float or None\n"
-           "    Wing dihedral, deg (-90 ... 90), replacing the model file's (None: the file's).\n\n"
-           "Returns\n"
-           "-------\n"
-           "Trim\n"
-           "    alpha_deg, gamma_deg, theta_deg, cas_kt, tas_kt, eas_kt, cl, cd, residual, ...\n\n"
-           "Raises RuntimeFailure (a RuntimeError) when no steady glide exists.")
+      .def(
+          "trim",
+          [](const Model& self, double altitude_ft, std::optional<double> dihedral_deg,
+             std::optional<double> cas_kt, std::optional<double> alpha_deg,
+             std::optional<double> cl, bool level, std::optional<double> turn_bank_deg,
+             std::optional<double> turn_rate_deg_s, bool ignore_limits) {
+            return self.trim(
+                altitude_ft, dihedral_deg,
+                {cas_kt, alpha_deg, cl, level, turn_bank_deg, turn_rate_deg_s, ignore_limits});
+          },
+          py::arg("altitude_ft") = default_altitude_ft, py::arg("dihedral_deg") = py::none(),
+          py::kw_only(), py::arg("cas_kt") = py::none(), py::arg("alpha_deg") = py::none(),
+          py::arg("cl") = py::none(), py::arg("level") = false,
+          py::arg("turn_bank_deg") = py::none(), py::arg("turn_rate_deg_s") = py::none(),
+          py::arg("ignore_limits") = false,
+          "The steady, straight, wings-level power-off glide; with cas_kt, alpha_deg or cl\n"
+          "the general trim of `airplane trim --cas-kt ...` (docs/equations.md, 'General\n"
+          "trim'): gliding or level, straight or in a coordinated turn, with the controls\n"
+          "named elevator (and aileron, rudder) and the throttle as unknowns.\n\n"
+          "Parameters\n"
+          "----------\n"
+          "altitude_ft : float\n"
+          "    Geometric altitude, ft (-16404 ... 262467, the standard atmosphere's range).\n"
+          "dihedral_deg : float or None\n"
+          "    Wing dihedral, deg (-90 ... 90), replacing the model file's (None: the file's).\n"
+          "cas_kt : float or None\n"
+          "    Keyword only; at most one of cas_kt, alpha_deg, cl: the trim's calibrated\n"
+          "    airspeed, kt (> 0).\n"
+          "alpha_deg : float or None\n"
+          "    The trim's body angle of attack, deg.\n"
+          "cl : float or None\n"
+          "    The trim's lift coefficient (> 0).\n"
+          "level : bool\n"
+          "    Level flight (the throttle an unknown; needs propulsion) instead of the glide.\n"
+          "turn_bank_deg : float or None\n"
+          "    A steady coordinated turn by its bank about the flight path, deg, positive to\n"
+          "    the right.\n"
+          "turn_rate_deg_s : float or None\n"
+          "    A steady coordinated turn by its rate, deg/s, positive to the right.\n"
+          "ignore_limits : bool\n"
+          "    Return a trim beyond the controls' travel (within_limits False) instead of\n"
+          "    raising.\n\n"
+          "Returns\n"
+          "-------\n"
+          "Trim\n"
+          "    alpha_deg, gamma_deg, theta_deg, cas_kt, tas_kt, eas_kt, cl, cd, residual, ...;\n"
+          "    with a target also controls_deg, throttle, load_factor, bank_deg, residuals,\n"
+          "    within_limits; as_dict() has every key of `airplane trim --json`.\n\n"
+          "Raises RuntimeFailure (a RuntimeError) when no steady flight exists (saying why:\n"
+          "stall, a control at its stop, not enough power, no convergence); InputError when\n"
+          "the model lacks a control the trim needs.")
+      .def(
+          "linearize",
+          [](const Model& self, std::optional<double> dihedral_deg, double altitude_ft,
+             std::optional<double> cas_kt, std::optional<double> alpha_deg,
+             std::optional<double> cl, bool level, std::optional<double> turn_bank_deg,
+             std::optional<double> turn_rate_deg_s, bool ignore_limits) {
+            return self.linearize(
+                dihedral_deg, altitude_ft,
+                {cas_kt, alpha_deg, cl, level, turn_bank_deg, turn_rate_deg_s, ignore_limits});
+          },
+          py::arg("dihedral_deg") = py::none(), py::arg("altitude_ft") = default_altitude_ft,
+          py::kw_only(), py::arg("cas_kt") = py::none(), py::arg("alpha_deg") = py::none(),
+          py::arg("cl") = py::none(), py::arg("level") = false,
+          py::arg("turn_bank_deg") = py::none(), py::arg("turn_rate_deg_s") = py::none(),
+          py::arg("ignore_limits") = false,
+          "The linear model d(dx)/dt = A dx + B du about the trim (the glide, or the general\n"
+          "trim of the keywords, as trim() takes them), like `airplane modes --json`.\n\n"
+          "Parameters\n"
+          "----------\n"
+          "dihedral_deg : float or None\n"
+          "    Wing dihedral, deg, replacing the model file's (None: the file's).\n"
+          "altitude_ft : float\n"
+          "    Altitude of the trim, ft.\n"
+          "cas_kt : float or None\n"
+          "    Keyword only; at most one of cas_kt, alpha_deg, cl: the trim's calibrated\n"
+          "    airspeed, kt (> 0).\n"
+          "alpha_deg : float or None\n"
+          "    The trim's body angle of attack, deg.\n"
+          "cl : float or None\n"
+          "    The trim's lift coefficient (> 0).\n"
+          "level : bool\n"
+          "    Level flight (the throttle an unknown; needs propulsion) instead of the glide.\n"
+          "turn_bank_deg : float or None\n"
+          "    A steady coordinated turn by its bank about the flight path, deg, positive to\n"
+          "    the right.\n"
+          "turn_rate_deg_s : float or None\n"
+          "    A steady coordinated turn by its rate, deg/s, positive to the right.\n"
+          "ignore_limits : bool\n"
+          "    Return a trim beyond the controls' travel (within_limits False) instead of\n"
+          "    raising.\n"
+          "\n"
+          "Returns\n"
+          "-------\n"
+          "dict\n"
+          "    A (8x8 NumPy array, SI units of linear_states), B (8 x inputs: per rad of each\n"
+          "    control, per unit of throttle), states (the 8 names), inputs (the controls'\n"
+          "    names, then 'throttle' where there is propulsion), trim (dict),\n"
+          "    density_kg_m3, equilibrium_residual.")
       .def("simulate", &Model::simulate, py::arg("dihedral_deg") = py::none(),
-           py::arg("sideslip_deg") = 1.0, py::arg("dt") = 0.01, py::arg("duration") = 100.0,
+           py::arg("sideslip_deg") = py::none(), py::arg("dt") = 0.01, py::arg("duration") = 100.0,
            py::arg("integrator") = "euler", py::arg("every") = 1,
-           py::arg("altitude_ft") = default_altitude_ft,
+           py::arg("altitude_ft") = default_altitude_ft, py::arg("inputs") = py::none(),
+           py::arg("bank_deg") = py::none(),
            "Flies the nonlinear model from trim plus a sideslip: by default the note's run\n"
            "(1 deg of sideslip, 100 s at dt = 0.01 s with the note's first-order scheme).\n"
            "Releases the GIL while it flies.\n\n"
@@ -639,8 +928,17 @@ void define_module(py::module_& m) {
            "----------\n"
            "dihedral_deg : float or None\n"
            "    Wing dihedral, deg, replacing the model file's (None: the file's).\n"
-           "sideslip_deg : float\n"
-           "    Initial sideslip, deg (positive: air from the right), -90 ... 90.\n"
+           "sideslip_deg : float or None\n"
+           "    Initial sideslip, deg (positive: air from the right), -90 ... 90 (None: 1 deg,\n"
+           "    the note's; 0 with bank_deg).\n"
+           "inputs : str, os.PathLike, list of dict, or None\n"
+           "    Pilot inputs added to the start's controls: an inputs file (docs/inputs.md),\n"
+           "    or one dict per input with the file's keys, e.g. [{'control': 'elevator',\n"
+           "    'type': 'doublet', 'start_s': 1.0, 'duration_s': 1.0, 'amplitude_deg': 2.0}].\n"
+           "bank_deg : float or None\n"
+           "    Start banked: the trim turned by this angle, deg (right wing down), about the\n"
+           "    wind axis (airspeed, alpha, sideslip unchanged) and released: the spiral\n"
+           "    check.\n"
            "dt : float\n"
            "    Time step, s (dopri5: the output interval), > 0.\n"
            "duration : float\n"
@@ -656,27 +954,61 @@ void define_module(py::module_& m) {
            "dict of str to numpy.ndarray (float64)\n"
            "    One array per column of `airplane simulate`'s CSV, keyed by flight_columns:\n"
            "    t_s, p_rad_s, q_rad_s, r_rad_s, phi_deg, theta_deg, psi_deg, alpha_deg,\n"
-           "    beta_deg, tas_kt, cas_kt, altitude_ft, x_ft, y_ft, u_ft_s, v_ft_s, w_ft_s.\n"
+           "    beta_deg, tas_kt, cas_kt, altitude_ft, x_ft, y_ft, u_ft_s, v_ft_s, w_ft_s;\n"
+           "    then, for a model with controls, delta_<name>_deg per control: the\n"
+           "    deflection applied (start value plus inputs), and `throttle` for a model\n"
+           "    with thrust items.\n"
            "    A flight that stops early (at the ground, say) returns the history up to the\n"
            "    stop and warns (RuntimeWarning) why.")
-      .def("modes", &Model::modes, py::arg("dihedral_deg") = py::none(),
-           py::arg("altitude_ft") = default_altitude_ft,
-           "Linearises about the trimmed glide and names the modes by their eigenvectors.\n\n"
-           "Parameters\n"
-           "----------\n"
-           "dihedral_deg : float or None\n"
-           "    Wing dihedral, deg, replacing the model file's (None: the file's).\n"
-           "altitude_ft : float\n"
-           "    Altitude of the glide, ft.\n\n"
-           "Returns\n"
-           "-------\n"
-           "list of dict\n"
-           "    In the order short_period, phugoid, roll, dutch_roll, spiral (then any\n"
-           "    other), each with name, eigenvalue (complex, 1/s; for an oscillation the\n"
-           "    member with imag > 0), real_per_s, imag_rad_s, natural_frequency_rad_s,\n"
-           "    damping_ratio, period_s, time_to_half_s, time_to_double_s (NaN when not\n"
-           "    applicable), oscillatory, stable, lateral_share, eigenvector (complex NumPy\n"
-           "    array of 8, in the units of linear_states) and states (its 8 state names).")
+      .def(
+          "modes",
+          [](const Model& self, std::optional<double> dihedral_deg, double altitude_ft,
+             std::optional<double> cas_kt, std::optional<double> alpha_deg,
+             std::optional<double> cl, bool level, std::optional<double> turn_bank_deg,
+             std::optional<double> turn_rate_deg_s, bool ignore_limits) {
+            return self.modes(
+                dihedral_deg, altitude_ft,
+                {cas_kt, alpha_deg, cl, level, turn_bank_deg, turn_rate_deg_s, ignore_limits});
+          },
+          py::arg("dihedral_deg") = py::none(), py::arg("altitude_ft") = default_altitude_ft,
+          py::kw_only(), py::arg("cas_kt") = py::none(), py::arg("alpha_deg") = py::none(),
+          py::arg("cl") = py::none(), py::arg("level") = false,
+          py::arg("turn_bank_deg") = py::none(), py::arg("turn_rate_deg_s") = py::none(),
+          py::arg("ignore_limits") = false,
+          "Linearises about the trimmed glide (or the general trim of the keywords, as\n"
+          "trim() takes them) and names the modes by their eigenvectors.\n\n"
+          "Parameters\n"
+          "----------\n"
+          "dihedral_deg : float or None\n"
+          "    Wing dihedral, deg, replacing the model file's (None: the file's).\n"
+          "altitude_ft : float\n"
+          "    Altitude of the glide, ft.\n"
+          "cas_kt : float or None\n"
+          "    Keyword only; at most one of cas_kt, alpha_deg, cl: the trim's calibrated\n"
+          "    airspeed, kt (> 0).\n"
+          "alpha_deg : float or None\n"
+          "    The trim's body angle of attack, deg.\n"
+          "cl : float or None\n"
+          "    The trim's lift coefficient (> 0).\n"
+          "level : bool\n"
+          "    Level flight (the throttle an unknown; needs propulsion) instead of the glide.\n"
+          "turn_bank_deg : float or None\n"
+          "    A steady coordinated turn by its bank about the flight path, deg, positive to\n"
+          "    the right.\n"
+          "turn_rate_deg_s : float or None\n"
+          "    A steady coordinated turn by its rate, deg/s, positive to the right.\n"
+          "ignore_limits : bool\n"
+          "    Return a trim beyond the controls' travel (within_limits False) instead of\n"
+          "    raising.\n\n"
+          "Returns\n"
+          "-------\n"
+          "list of dict\n"
+          "    In the order short_period, phugoid, roll, dutch_roll, spiral (then any\n"
+          "    other), each with name, eigenvalue (complex, 1/s; for an oscillation the\n"
+          "    member with imag > 0), real_per_s, imag_rad_s, natural_frequency_rad_s,\n"
+          "    damping_ratio, period_s, time_to_half_s, time_to_double_s (NaN when not\n"
+          "    applicable), oscillatory, stable, lateral_share, eigenvector (complex NumPy\n"
+          "    array of 8, in the units of linear_states) and states (its 8 state names).")
       .def("sweep", &Model::sweep, py::arg("dihedral_deg") = py::make_tuple(0.0, 8.0, 1.0),
            py::arg("threads") = 0, py::arg("altitude_ft") = default_altitude_ft,
            "The note's study for a range of wing dihedral angles (its Fig. 4): for each, trim,\n"

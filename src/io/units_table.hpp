@@ -10,7 +10,19 @@
 namespace airplane::io {
 
 /// Physical dimension of a quantity; each has its unit suffixes.
-enum class Dimension { length, area, mass, angle, velocity, angular_rate, inertia, force };
+enum class Dimension {
+  length,
+  area,
+  mass,
+  angle,
+  velocity,
+  angular_rate,
+  inertia,
+  force,
+  acceleration,
+  density,
+  time
+};
 
 /// A closed interval of allowed SI values with a phrase for messages ("> 0", "within +-90 deg").
 struct Range {

@@ -141,6 +141,73 @@ def test_simulate_from_an_initial_state_file(tmp_path):
     assert rows[0]["tas_kt"] == pytest.approx(150 * 0.3048 / (1852 / 3600))
 
 
+def test_simulate_applies_pilot_inputs_at_their_times(tmp_path):
+    # The elevator doublet of the example, from 1 s: the deflection columns show it, the pitch
+    # rate answers from 1 s on (nose down first: trailing edge down), today's columns as they
+    # were before the doublet.
+    doublet = ROOT / "examples" / "elevator-doublet.toml"
+    args = ["simulate", "cessna150-controls", "--sideslip-deg", 0, "--duration", 3,
+            "--integrator", "rk4"]
+    p = run(*args, "--inputs", doublet)
+    header = p.stdout.splitlines()[0].split(",")
+    assert header[-4:] == ["delta_aileron_deg", "delta_elevator_deg", "delta_rudder_deg",
+                           "throttle"]
+    rows = read_csv(p.stdout)
+    at = {round(r["t_s"], 6): r for r in rows}
+    assert at[0.99]["delta_elevator_deg"] == 0.0
+    assert at[1.0]["delta_elevator_deg"] == 2.0  # at the step, the value after it
+    assert at[1.49]["delta_elevator_deg"] == 2.0
+    assert at[1.5]["delta_elevator_deg"] == -2.0
+    assert at[2.0]["delta_elevator_deg"] == 0.0
+    assert all(r["delta_aileron_deg"] == 0.0 and r["throttle"] == 0.0 for r in rows)
+    plain = read_csv(run(*args).stdout)
+    for r, q in zip(rows, plain):
+        if r["t_s"] <= 1.0:
+            assert r["q_rad_s"] == q["q_rad_s"]  # bit for bit until the doublet
+    assert at[1.01]["q_rad_s"] < plain[101]["q_rad_s"] - 1e-3
+    summary = run_json(*args, "--inputs", doublet, "-o", tmp_path / "d.csv")
+    assert summary["inputs"] == str(doublet)
+    assert summary["sideslip_deg"] == 0 and summary["bank_deg"] is None
+    assert summary["final"]["delta_elevator_deg"] == 0.0
+    assert summary["steps"] == 300  # the breakpoints 1, 1.5 and 2 s are on the grid
+
+
+def test_simulate_splits_the_steps_at_the_inputs_breakpoints(tmp_path):
+    step = tmp_path / "step.toml"
+    step.write_text('[[input]]\ncontrol = "elevator"\ntype = "step"\nstart_s = 0.505\n'
+                    'amplitude_deg = -1\n')
+    summary = run_json("simulate", "cessna150-controls", "--duration", 1, "--inputs", step,
+                       "-o", tmp_path / "s.csv")
+    assert summary["rows"] == 101 and summary["steps"] == 101  # one step split in two
+    rows = read_csv((tmp_path / "s.csv").read_text())
+    assert rows[50]["delta_elevator_deg"] == 0.0 and rows[51]["delta_elevator_deg"] == -1.0
+
+
+def test_simulate_bank_release_shows_the_spiral():
+    finals = {}
+    for dihedral in (0, 8):
+        s = run_json("simulate", "cessna150-controls", "--dihedral-deg", dihedral, "--bank-deg",
+                     15, "--duration", 60, "--integrator", "rk4", "-o", os.devnull)
+        assert s["bank_deg"] == 15 and s["sideslip_deg"] == 0
+        finals[dihedral] = s["final"]["phi_deg"]
+    assert finals[0] > 30  # diverging
+    assert 0 < finals[8] < 10.5  # converging
+    # The start: banked about the wind axis; airspeed, alpha and sideslip those of the trim.
+    rows = read_csv(run("simulate", "cessna150-controls", "--bank-deg", 15, "--duration", 0).stdout)
+    trim = run_json("trim", "cessna150-controls")
+    assert rows[0]["phi_deg"] == pytest.approx(15.0, abs=0.03)
+    assert rows[0]["alpha_deg"] == pytest.approx(trim["alpha_deg"], abs=1e-9)
+    assert rows[0]["beta_deg"] == pytest.approx(0.0, abs=1e-12)
+    assert rows[0]["tas_kt"] == pytest.approx(trim["tas_kt"], rel=1e-9)  # CSV: 10 digits
+    both = read_csv(run("simulate", "cessna150-controls", "--bank-deg", 15, "--sideslip-deg", 1,
+                        "--duration", 0).stdout)
+    assert both[0]["beta_deg"] == pytest.approx(1.0, abs=1e-9)
+    assert both[0]["alpha_deg"] == pytest.approx(trim["alpha_deg"], abs=1e-9)
+    p = run("simulate", "--bank-deg", 15, "--initial", ROOT / "examples" / "elevator-doublet.toml",
+            check=False)
+    assert p.returncode != 0 and "excludes" in p.stderr
+
+
 def test_a_bare_rigid_body_flies_ballistically(tmp_path):
     model = tmp_path / "brick.toml"
     model.write_text("".join(

@@ -126,6 +126,45 @@ def test_simulate_rows_equal_the_cli_csv(model):
             assert h[k][i] == pytest.approx(float(rows[i][k]), rel=1e-8, abs=1e-12), (i, k)
 
 
+def test_simulate_with_pilot_inputs_and_a_bank_release():
+    m = airplane.load("cessna150-controls")
+    doublet = ROOT / "examples" / "elevator-doublet.toml"
+    opts = dict(sideslip_deg=0, duration=3, integrator="rk4")
+    from_file = m.simulate(inputs=doublet, **opts)
+    assert list(from_file)[-4:] == ["delta_aileron_deg", "delta_elevator_deg",
+                                    "delta_rudder_deg", "throttle"]
+    e = from_file["delta_elevator_deg"]
+    assert e[99] == 0.0 and e[100] == 2.0 and e[150] == -2.0 and e[200] == 0.0
+    # The same doublet built in Python, as the file's keys.
+    built = m.simulate(inputs=[{"control": "elevator", "type": "doublet", "start_s": 1.0,
+                                "duration_s": 1.0, "amplitude_deg": 2.0}], **opts)
+    for k in from_file:
+        assert np.array_equal(from_file[k], built[k]), k
+    # The rows equal the command line's.
+    p = subprocess.run([BIN, "simulate", "cessna150-controls", "--sideslip-deg", "0",
+                        "--duration", "3", "--integrator", "rk4", "--inputs", str(doublet)],
+                       capture_output=True, text=True, check=True)
+    rows = list(csv.DictReader(io.StringIO(p.stdout)))
+    assert list(rows[0]) == list(from_file)
+    for i in [0, 100, 150, 300]:
+        for k in rows[0]:
+            assert from_file[k][i] == pytest.approx(float(rows[i][k]), rel=1e-8, abs=1e-12)
+    with pytest.raises(airplane.InputError, match=r"inputs: input 1: control: expected one of "
+                       r"the controls of the model cessna150-controls \(aileron, elevator, "
+                       r"rudder, throttle\), found 'elevatr'"):
+        m.simulate(inputs=[{"control": "elevatr", "type": "step", "start_s": 1,
+                            "amplitude_deg": 1}], **opts)
+    with pytest.raises(airplane.InputError, match=r"inputs: input 1: start: the key has no "
+                       r"unit: expected a time \(write e.g. start_s\)"):
+        m.simulate(inputs=[{"control": "elevator", "type": "step", "start": 1,
+                            "start_s": 1, "amplitude_deg": 1}], **opts)
+    # The bank release: the spiral diverges without dihedral and converges with 8 deg.
+    phi0 = m.simulate(dihedral_deg=0, bank_deg=15, duration=60, integrator="rk4")["phi_deg"]
+    phi8 = m.simulate(dihedral_deg=8, bank_deg=15, duration=60, integrator="rk4")["phi_deg"]
+    assert phi0[0] == pytest.approx(15.0, abs=0.03) and phi8[0] == pytest.approx(15.0, abs=0.03)
+    assert phi0[-1] > 30 and 0 < phi8[-1] < 10.5
+
+
 def test_simulate_integrators_and_options(model):
     euler = model.simulate(duration=10, every=10)
     rk4 = model.simulate(duration=10, every=10, integrator="rk4")
@@ -414,3 +453,31 @@ def test_everything_has_a_docstring_naming_its_parameters():
     for name in ["alpha_deg", "gamma_deg", "theta_deg", "cas_kt", "tas_kt", "eas_kt", "cl", "cd",
                  "residual"]:
         assert getattr(airplane.Trim, name).__doc__, name
+
+
+def test_general_trim_returns_what_the_cli_returns():
+    m = airplane.load("cessna150-controls")
+    t = m.trim(cas_kt=83, turn_bank_deg=30)
+    cli = json.loads(subprocess.run(
+        [BIN, "trim", "cessna150-controls", "--cas-kt", "83", "--turn-bank-deg", "30", "--json"],
+        capture_output=True, text=True, check=True).stdout)
+    d = t.as_dict()
+    for key in ("alpha_deg", "gamma_deg", "load_factor", "bank_deg", "throttle"):
+        assert d[key] == pytest.approx(cli[key], rel=1e-9, abs=1e-12), key
+    assert t.controls_deg.keys() == cli["controls_deg"].keys()
+    assert t.within_limits is True
+    assert m.trim().controls_deg is None  # the note's glide has no general keys
+    with pytest.raises(airplane.InputError, match="more than one"):
+        m.trim(cas_kt=80, cl=0.5)
+
+
+def test_linearize_gives_a_and_b_as_arrays():
+    m = airplane.load("cessna150-controls")
+    lin = m.linearize(cl=0.6, altitude_ft=0)
+    assert lin["A"].shape == (8, 8)
+    assert lin["B"].shape == (8, 4)
+    assert lin["inputs"] == ["aileron", "elevator", "rudder", "throttle"]
+    assert lin["equilibrium_residual"] < 1e-9
+    assert lin["B"][4, 1] < 0  # elevator trailing edge down pitches nose down
+    names = [x["name"] for x in m.modes(cas_kt=83, turn_bank_deg=20)]
+    assert "spiral" in names
