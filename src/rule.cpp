@@ -114,8 +114,7 @@ ModelRule model_rule(const Airframe& af, const TrimResult& trim) {
 }
 
 LateralDerivatives lateral_derivatives(const Airframe& af, const TrimResult& trim,
-                                       std::optional<SurfaceRole> role,
-                                       const Controls& controls) {
+                                       std::optional<SurfaceRole> role, const Controls& controls) {
   const double rho = air_density(af, Environment{}, trim.altitude), V = trim.tas, h = 1e-6;
   // Moment of the selected panels at sideslip beta and body rates omega.
   const auto moment = [&](double beta, const Vec3& omega) {

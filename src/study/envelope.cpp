@@ -38,8 +38,8 @@ double elevator_of(const SteadyTrim& trim) {
 std::vector<EnvelopeCase> envelope(const AirframeSpec& spec, const EnvelopeOptions& o) {
   for (double v : o.cas)
     if (!(v > 0.0) || !std::isfinite(v))
-      throw InputError(fmt::format("envelope: expected calibrated airspeeds > 0, found {} kt",
-                                   v / units::kt));
+      throw InputError(
+          fmt::format("envelope: expected calibrated airspeeds > 0, found {} kt", v / units::kt));
   const Airframe af = compile(spec);
   std::vector<EnvelopeCase> out(o.cas.size());
   study_detail::parallel_for(out.size(), o.threads, [&](std::size_t i) {
@@ -83,10 +83,10 @@ std::vector<PlanformEnvelope> planform_envelopes(const std::vector<AirframeSpec>
                                                                : rectangular_distribution);
     p.cases = envelope(spec, o);
     for (const EnvelopeCase& c : p.cases)
-      p.gamma0_rule_exact.push_back(c.trimmed ? rule_gamma0(p.kappa_exact, c.rule.span,
-                                                            c.rule.fin_arm, c.rule.alpha_w,
-                                                            c.rule.alpha_w0)
-                                              : nan);
+      p.gamma0_rule_exact.push_back(c.trimmed
+                                        ? rule_gamma0(p.kappa_exact, c.rule.span, c.rule.fin_arm,
+                                                      c.rule.alpha_w, c.rule.alpha_w0)
+                                        : nan);
     out.push_back(std::move(p));
   }
   return out;
@@ -119,15 +119,15 @@ AirframeSpec with_wing_of(const AirframeSpec& base, const AirframeSpec& donor) {
       if (a.name == name) out.airfoils.push_back(a);
   }
   const SurfaceSpec& wing = donor.surfaces[given.front()];
-  out.name = fmt::format("{}-{}", base.name,
-                         wing.sectioned() ? "sections" : to_string(wing.planform));
+  out.name =
+      fmt::format("{}-{}", base.name, wing.sectioned() ? "sections" : to_string(wing.planform));
   out.description = fmt::format("{} with the wing of {}", base.name, donor.name);
   return out;
 }
 
 std::vector<TrimSpeedPoint> trim_speed_polar(const AirframeSpec& spec,
-                                             const std::vector<double>& elevators,
-                                             double altitude, bool level, int threads) {
+                                             const std::vector<double>& elevators, double altitude,
+                                             bool level, int threads) {
   const Airframe af = compile(spec);
   // Trims on a grid of angles of attack, the controls' stops not enforced.
   const auto at_alpha = [&](double alpha) {

@@ -92,8 +92,8 @@ NoteReproduction reproduce_note(const AirframeSpec& spec,
     eo.level = true;
     r.envelope_level = envelope(envelope_models.front(), eo);
     r.polar_elevators = reproduction_polar_elevators();
-    r.polar = trim_speed_polar(envelope_models.front(), r.polar_elevators, o.altitude, false,
-                               o.threads);
+    r.polar =
+        trim_speed_polar(envelope_models.front(), r.polar_elevators, o.altitude, false, o.threads);
   }
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return r;
