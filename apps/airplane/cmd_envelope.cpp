@@ -42,7 +42,8 @@ int run(const Options& o) {
   std::vector<TrimSpeedPoint> polar;
   if (!o.elevator.empty()) {
     std::vector<double> elevators;
-    for (double d : parse_range(o.elevator, "--elevator-deg", 1000)) elevators.push_back(d * u::deg);
+    for (double d : parse_range(o.elevator, "--elevator-deg", 1000))
+      elevators.push_back(d * u::deg);
     polar = trim_speed_polar(m.spec, elevators, e.altitude, o.level, o.threads);
   }
   if (o.model.json) {
@@ -72,21 +73,26 @@ int run(const Options& o) {
     }
     const Mode* spiral = mode_named(c.modes, "spiral");
     const Mode* dutch = mode_named(c.modes, "dutch_roll");
-    fmt::print("  {:7.1f} {:8.3f} {:7.4f} {:9.3f} {:>8} {:8.3f} {:>10} {:11.3f} {:>11} {:>11}\n",
-               c.cas / u::kt, c.trim.flight.alpha / u::deg, c.trim.flight.cl,
-               elevator_of(c.trim) / u::deg,
-               c.trim.has_propulsion ? fmt::format("{:.3f}", c.trim.throttle) : std::string("-"),
-               c.trim.flight.gamma / u::deg,
-               number_or_dash(c.neutral.found ? c.neutral.dihedral / u::deg : std::numeric_limits<double>::quiet_NaN(), 3),
-               c.rule.gamma0 / u::deg,
-               number_or_dash(spiral ? spiral->eigenvalue.real() : std::numeric_limits<double>::quiet_NaN(), 5),
-               number_or_dash(dutch ? dutch->eigenvalue.real() : std::numeric_limits<double>::quiet_NaN(), 5));
+    fmt::print(
+        "  {:7.1f} {:8.3f} {:7.4f} {:9.3f} {:>8} {:8.3f} {:>10} {:11.3f} {:>11} {:>11}\n",
+        c.cas / u::kt, c.trim.flight.alpha / u::deg, c.trim.flight.cl, elevator_of(c.trim) / u::deg,
+        c.trim.has_propulsion ? fmt::format("{:.3f}", c.trim.throttle) : std::string("-"),
+        c.trim.flight.gamma / u::deg,
+        number_or_dash(c.neutral.found ? c.neutral.dihedral / u::deg
+                                       : std::numeric_limits<double>::quiet_NaN(),
+                       3),
+        c.rule.gamma0 / u::deg,
+        number_or_dash(
+            spiral ? spiral->eigenvalue.real() : std::numeric_limits<double>::quiet_NaN(), 5),
+        number_or_dash(dutch ? dutch->eigenvalue.real() : std::numeric_limits<double>::quiet_NaN(),
+                       5));
   }
-  fmt::print("  (degrees; Gamma0 sim: the dihedral at which the spiral eigenvalue crosses zero, "
-             "each dihedral trimmed at that speed; rule: kappa (b/l_f)(alpha_w - alpha_w0))\n");
+  fmt::print(
+      "  (degrees; Gamma0 sim: the dihedral at which the spiral eigenvalue crosses zero, "
+      "each dihedral trimmed at that speed; rule: kappa (b/l_f)(alpha_w - alpha_w0))\n");
   if (!polar.empty()) {
-    fmt::print("\ntrim speed polar\n  {:>12} {:>8} {:>8} {:>8} {:>8}\n", "elevator, deg",
-               "CAS, kt", "alpha", "C_L", "throttle");
+    fmt::print("\ntrim speed polar\n  {:>12} {:>8} {:>8} {:>8} {:>8}\n", "elevator, deg", "CAS, kt",
+               "alpha", "C_L", "throttle");
     for (const TrimSpeedPoint& p : polar) {
       if (!p.trimmed) {
         fmt::print("  {:12.2f} no trim: {}\n", p.elevator / u::deg, p.message);

@@ -793,8 +793,8 @@ void envelope_section(Page& page, const NoteReproduction& r) {
   std::vector<std::string> columns = {"CAS, kt"};
   for (const PlanformEnvelope& p : env) {
     const std::string w = to_string(p.planform);
-    for (const char* c : {"α_w − α_w0, deg", "C_L", "elevator, deg", "Γ0 simulated, deg",
-                          "Γ0 rule, deg"})
+    for (const char* c :
+         {"α_w − α_w0, deg", "C_L", "elevator, deg", "Γ0 simulated, deg", "Γ0 rule, deg"})
       columns.push_back(fmt::format("{}: {}", w, c));
   }
   Table t{"envelope-gamma0",
@@ -839,7 +839,8 @@ void envelope_section(Page& page, const NoteReproduction& r) {
   Table wy{"envelope-attitude",
            "Why Γ0 departs from the rule: the steady-turn criterion's root with the glide's pitch "
            "attitude θ and with the same derivatives on a level path (θ = α), beside level "
-           "flight, " + ref.model,
+           "flight, " +
+               ref.model,
            {"CAS, kt", "C_L", "γ glide, deg", "Γ0 glide, deg", "Γ0 glide, steady turn, deg",
             "Γ0 glide's derivatives on a level path (θ = α), deg", "Γ0 level flight, deg",
             "Γ0 rule, deg"},
@@ -869,9 +870,21 @@ void envelope_section(Page& page, const NoteReproduction& r) {
   for (std::size_t k = 0; k < env.size(); ++k) {
     const PlanformEnvelope& p = env[k];
     PlotSeries sim{fmt::format("{}: simulated", to_string(p.planform)),
-                   {}, {}, static_cast<int>(k), true, false, markers[k % 5], 1.5};
+                   {},
+                   {},
+                   static_cast<int>(k),
+                   true,
+                   false,
+                   markers[k % 5],
+                   1.5};
     PlotSeries rule{fmt::format("{}: rule, κ = {:.3f}", to_string(p.planform), p.kappa_exact),
-                    {}, {}, static_cast<int>(k), true, true, Marker::none, 1.2};
+                    {},
+                    {},
+                    static_cast<int>(k),
+                    true,
+                    true,
+                    Marker::none,
+                    1.2};
     for (std::size_t i = 0; i < p.cases.size(); ++i) {
       const EnvelopeCase& c = p.cases[i];
       if (!c.trimmed) continue;
@@ -894,9 +907,21 @@ void envelope_section(Page& page, const NoteReproduction& r) {
   for (std::size_t k = 0; k < env.size(); ++k) {
     const PlanformEnvelope& p = env[k];
     PlotSeries sim{fmt::format("{}: simulated", to_string(p.planform)),
-                   {}, {}, static_cast<int>(k), true, false, markers[k % 5], 1.5};
+                   {},
+                   {},
+                   static_cast<int>(k),
+                   true,
+                   false,
+                   markers[k % 5],
+                   1.5};
     PlotSeries rule{fmt::format("{}: rule", to_string(p.planform)),
-                    {}, {}, static_cast<int>(k), true, true, Marker::none, 1.2};
+                    {},
+                    {},
+                    static_cast<int>(k),
+                    true,
+                    true,
+                    Marker::none,
+                    1.2};
     for (std::size_t i = 0; i < p.cases.size(); ++i) {
       sim.x.push_back(r.envelope_cas[i] / u::kt);
       sim.y.push_back(gamma0_of(p.cases[i]));
@@ -906,8 +931,8 @@ void envelope_section(Page& page, const NoteReproduction& r) {
     fv.series.push_back(sim);
     fv.series.push_back(rule);
   }
-  PlotSeries level{"rectangular, level flight: simulated", {}, {}, 3, true, false,
-                   Marker::cross, 1.5};
+  PlotSeries level{
+      "rectangular, level flight: simulated", {}, {}, 3, true, false, Marker::cross, 1.5};
   for (std::size_t i = 0; i < r.envelope_level.size(); ++i) {
     level.x.push_back(r.envelope_cas[i] / u::kt);
     level.y.push_back(gamma0_of(r.envelope_level[i]));
@@ -1013,13 +1038,13 @@ void envelope_section(Page& page, const NoteReproduction& r) {
     }
     const double slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
     const double intercept = (sy - slope * sx) / n;
-    fits += fmt::format("<li>{}: Γ0 = {:.3f} (α_w − α_w0) {} {:.2f}°, the rule's slope {:.3f} "
-                        "(simulated/rule {:.2f}); the two differ by up to {:.0f}%{}</li>",
-                        to_string(p.planform), slope, intercept < 0 ? "−" : "+",
-                        std::abs(intercept), rule_slope, slope / rule_slope, 100 * worst,
-                        std::isfinite(lo)
-                            ? fmt::format(", within 10% from {:.0f} to {:.0f} kt", lo, hi)
-                            : std::string(", nowhere within 10%"));
+    fits += fmt::format(
+        "<li>{}: Γ0 = {:.3f} (α_w − α_w0) {} {:.2f}°, the rule's slope {:.3f} "
+        "(simulated/rule {:.2f}); the two differ by up to {:.0f}%{}</li>",
+        to_string(p.planform), slope, intercept < 0 ? "−" : "+", std::abs(intercept), rule_slope,
+        slope / rule_slope, 100 * worst,
+        std::isfinite(lo) ? fmt::format(", within 10% from {:.0f} to {:.0f} kt", lo, hi)
+                          : std::string(", nowhere within 10%"));
   }
   page.set_html("envelope_fits", fits);
   // The reference model's speed range, its Γ0 at both ends, and the polar's range.
@@ -1067,51 +1092,53 @@ void envelope_section(Page& page, const NoteReproduction& r) {
   const auto ratio = [&](const std::vector<double>& v, std::size_t i) {
     return fmt::format("{:.2f}", v[i] / rule_exact[i]);
   };
-  const auto at = [&](std::size_t i) { return fmt::format("{:.0f} kt", r.envelope_cas[i] / u::kt); };
+  const auto at = [&](std::size_t i) {
+    return fmt::format("{:.0f} kt", r.envelope_cas[i] / u::kt);
+  };
   std::string planform_ratios;
   for (std::size_t k = 1; k < env.size(); ++k)
-    planform_ratios += fmt::format(
-        "{}{}: {:.3f} at {} and {:.3f} at {} (κ ratio {:.3f})", k > 1 ? "; " : "",
-        to_string(env[k].planform), gamma0_of(env[k].cases[first]) / glide[first], at(first),
-        gamma0_of(env[k].cases[last]) / glide[last], at(last), env[k].kappa_exact / ref.kappa_exact);
+    planform_ratios +=
+        fmt::format("{}{}: {:.3f} at {} and {:.3f} at {} (κ ratio {:.3f})", k > 1 ? "; " : "",
+                    to_string(env[k].planform), gamma0_of(env[k].cases[first]) / glide[first],
+                    at(first), gamma0_of(env[k].cases[last]) / glide[last], at(last),
+                    env[k].kappa_exact / ref.kappa_exact);
   const bool complete = ref.cases[first].trimmed && ref.cases[last].trimmed &&
                         r.envelope_level.size() == ref.cases.size();
   page.set_html(
       "envelope_why",
-      !complete
-          ? std::string()
-          : fmt::format(
-                "Where the rule holds: in level flight the simulated Γ0 is within 10% of the "
-                "rule {} (simulated/rule {} at {}, {} at {}); in the power-off glide {} "
-                "({} at {}, {} at {}). The difference is the descent. A glide's flight path "
-                "is inclined (γ = {:.2f}° at {}, {:.2f}° at {}), so the rotation of a steady "
-                "turn, which is about the vertical, has a roll component −Ω sin γ about the "
-                "flight path, and the roll damping L<sub>p</sub> resists it. L<sub>p</sub> "
-                "does not depend on the lift, while the L<sub>r</sub> of the rule (eq. 7) "
-                "grows with it: the faster and the flatter the wing, the more the descent "
-                "weighs. With the glide's own derivatives but the turn on a level path "
-                "(θ = α: the rotation about the stability z axis, as the rule assumes) the "
-                "steady-turn criterion gives Γ0 = {:.2f}° at {} and {:.2f}° at {}, "
-                "simulated/rule {} and {}: most of the glide's departure at speed is the "
-                "descent. What remains is largest at high lift: at C_L = {:.2f} even on a "
-                "level path Γ0 is {:.0f}% {} the rule: there the rule's derivative "
-                "estimates (eqs. 7, 10, 12) depart from the model's own (taken apart one by "
-                "one at the note's 83 kt above). "
-                "The planforms keep their order across the range: Γ0 relative to the "
-                "rectangular wing's {}, so the rule's dependence on the lift distribution "
-                "holds at every speed even where its level does not.",
-                within(level_sim, rule_exact), ratio(level_sim, first), at(first),
-                ratio(level_sim, last), at(last),
-                within(glide, rule_exact) == "at none of these speeds"
-                    ? std::string("at none of these speeds")
-                    : "only " + within(glide, rule_exact),
-                ratio(glide, first), at(first), ratio(glide, last), at(last),
-                ref.cases[first].trim.flight.gamma / u::deg, at(first),
-                ref.cases[last].trim.flight.gamma / u::deg, at(last), path[first], at(first),
-                path[last], at(last), ratio(path, first), ratio(path, last),
-                ref.cases[first].trim.flight.cl,
-                100.0 * std::abs(1.0 - path[first] / rule_exact[first]),
-                path[first] < rule_exact[first] ? "below" : "above", planform_ratios));
+      !complete ? std::string()
+                : fmt::format(
+                      "Where the rule holds: in level flight the simulated Γ0 is within 10% of the "
+                      "rule {} (simulated/rule {} at {}, {} at {}); in the power-off glide {} "
+                      "({} at {}, {} at {}). The difference is the descent. A glide's flight path "
+                      "is inclined (γ = {:.2f}° at {}, {:.2f}° at {}), so the rotation of a steady "
+                      "turn, which is about the vertical, has a roll component −Ω sin γ about the "
+                      "flight path, and the roll damping L<sub>p</sub> resists it. L<sub>p</sub> "
+                      "does not depend on the lift, while the L<sub>r</sub> of the rule (eq. 7) "
+                      "grows with it: the faster and the flatter the wing, the more the descent "
+                      "weighs. With the glide's own derivatives but the turn on a level path "
+                      "(θ = α: the rotation about the stability z axis, as the rule assumes) the "
+                      "steady-turn criterion gives Γ0 = {:.2f}° at {} and {:.2f}° at {}, "
+                      "simulated/rule {} and {}: most of the glide's departure at speed is the "
+                      "descent. What remains is largest at high lift: at C_L = {:.2f} even on a "
+                      "level path Γ0 is {:.0f}% {} the rule: there the rule's derivative "
+                      "estimates (eqs. 7, 10, 12) depart from the model's own (taken apart one by "
+                      "one at the note's 83 kt above). "
+                      "The planforms keep their order across the range: Γ0 relative to the "
+                      "rectangular wing's {}, so the rule's dependence on the lift distribution "
+                      "holds at every speed even where its level does not.",
+                      within(level_sim, rule_exact), ratio(level_sim, first), at(first),
+                      ratio(level_sim, last), at(last),
+                      within(glide, rule_exact) == "at none of these speeds"
+                          ? std::string("at none of these speeds")
+                          : "only " + within(glide, rule_exact),
+                      ratio(glide, first), at(first), ratio(glide, last), at(last),
+                      ref.cases[first].trim.flight.gamma / u::deg, at(first),
+                      ref.cases[last].trim.flight.gamma / u::deg, at(last), path[first], at(first),
+                      path[last], at(last), ratio(path, first), ratio(path, last),
+                      ref.cases[first].trim.flight.cl,
+                      100.0 * std::abs(1.0 - path[first] / rule_exact[first]),
+                      path[first] < rule_exact[first] ? "below" : "above", planform_ratios));
 }
 
 // Sections with templates of their own, rendered in this order into the page's {{sections}}:

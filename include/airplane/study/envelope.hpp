@@ -21,9 +21,9 @@ namespace airplane {
 
 /// What an envelope study flies.
 struct EnvelopeOptions {
-  std::vector<double> cas;                ///< m/s, calibrated airspeeds (each > 0)
-  double altitude = 5000.0 * units::ft;   ///< m
-  bool level = false;                     ///< level flight (throttle unknown) or the glide
+  std::vector<double> cas;               ///< m/s, calibrated airspeeds (each > 0)
+  double altitude = 5000.0 * units::ft;  ///< m
+  bool level = false;                    ///< level flight (throttle unknown) or the glide
   /// The neutral dihedral is searched from [neutral_lo, neutral_hi] (rad) outwards.
   double neutral_lo = 0.0, neutral_hi = 8.0 * units::deg;
   int threads = 0;  ///< 0: all cores
@@ -89,8 +89,8 @@ struct TrimSpeedPoint {
 /// alpha from -8 to 16 deg in steps of 0.5 deg bracketing it; trims beyond the controls' stops
 /// are allowed here (their within_limits false). The elevators in parallel on `threads`.
 std::vector<TrimSpeedPoint> trim_speed_polar(const AirframeSpec& spec,
-                                             const std::vector<double>& elevators,
-                                             double altitude, bool level, int threads = 0);
+                                             const std::vector<double>& elevators, double altitude,
+                                             bool level, int threads = 0);
 
 /// The elevator (rad) of a general trim: its control named "elevator" (NaN when it has none).
 double elevator_of(const SteadyTrim& trim);
