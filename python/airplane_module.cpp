@@ -283,6 +283,13 @@ struct Trim {
   TrimResult t;
   std::optional<SteadyTrim> steady;  // the general trim, when it was one
 
+  // The environment of a flight or linearisation about the trim: its controls.
+  Environment environment() const {
+    Environment env;
+    if (steady) env.controls = steady->controls;
+    return env;
+  }
+
   double altitude_ft() const { return t.altitude / u::ft; }
   double alpha_deg() const { return t.alpha / u::deg; }
   double gamma_deg() const { return t.gamma / u::deg; }
@@ -424,19 +431,17 @@ class Model {
     return d;
   }
 
-  Trim trim(double altitude_ft, std::optional<double> dihedral_deg, const TargetArgs& args) const {
+  Trim trim(const TargetArgs& args, double altitude_ft, std::optional<double> dihedral_deg) const {
     const double h = altitude_m(altitude_ft);
     const std::optional<TrimTarget> target = target_of(args, h);
     const Airframe af = airframe(dihedral_deg);
     py::gil_scoped_release unlocked;
-    if (!target) return Trim{af.name, airplane::trim(af, h), std::nullopt};
-    SteadyTrim s = airplane::trim(af, *target);
-    return Trim{af.name, s.flight, std::move(s)};
+    return about(af, h, target);
   }
 
   // The linearisation about the trim of the arguments: A and B as NumPy arrays.
-  py::dict linearize(std::optional<double> dihedral_deg, double altitude_ft,
-                     const TargetArgs& args) const {
+  py::dict linearize(const TargetArgs& args, std::optional<double> dihedral_deg,
+                     double altitude_ft) const {
     const double h = altitude_m(altitude_ft);
     const std::optional<TrimTarget> target = target_of(args, h);
     const Airframe af = airframe(dihedral_deg);
@@ -445,9 +450,7 @@ class Model {
     {
       py::gil_scoped_release unlocked;
       t = about(af, h, target);
-      Environment env;
-      if (t.steady) env.controls = t.steady->controls;
-      lin = airplane::linearize(af, t.t.state, env);
+      lin = airplane::linearize(af, t.t.state, t.environment());
     }
     py::array_t<double> A({linear_state_count, linear_state_count});
     for (int i = 0; i < linear_state_count; ++i)
@@ -463,11 +466,12 @@ class Model {
                     "equilibrium_residual"_a = lin.residual);
   }
 
-  py::dict simulate(std::optional<double> dihedral_deg, std::optional<double> sideslip_deg,
-                    double dt, double duration, const std::string& integrator, long long every,
-                    double altitude_ft, const py::object& inputs,
-                    std::optional<double> bank_deg) const {
+  py::dict simulate(const TargetArgs& args, std::optional<double> dihedral_deg,
+                    std::optional<double> sideslip_deg, double dt, double duration,
+                    const std::string& integrator, long long every, double altitude_ft,
+                    const py::object& inputs, std::optional<double> bank_deg) const {
     const double h = altitude_m(altitude_ft);
+    const std::optional<TrimTarget> target = target_of(args, h);
     // As the command line: the note's 1 deg of sideslip, none for a bank release unless given.
     const double beta = check_range(sideslip_deg.value_or(bank_deg ? 0.0 : 1.0), -90.0, 90.0,
                                     "sideslip_deg", "deg") *
@@ -499,7 +503,10 @@ class Model {
     FlightResult r;
     {
       py::gil_scoped_release unlocked;
-      State x0 = with_sideslip(airplane::trim(af, h), beta);
+      // The start: the glide, or the general trim of the keywords flown with its controls.
+      const TrimStart start = trim_start(af, target, h);
+      f.environment.controls = start.controls();
+      State x0 = with_sideslip(start.flight, beta);
       if (bank_deg) x0 = with_bank(x0, phi);
       if (std::isfinite(dt) && dt > 0.0 && std::isfinite(duration) && every >= 1) {
         const double rows = std::ceil(duration / dt / static_cast<double>(every)) + 2.0;
@@ -524,8 +531,8 @@ class Model {
     return out;
   }
 
-  py::list modes(std::optional<double> dihedral_deg, double altitude_ft,
-                 const TargetArgs& args) const {
+  py::list modes(const TargetArgs& args, std::optional<double> dihedral_deg,
+                 double altitude_ft) const {
     const double h = altitude_m(altitude_ft);
     const std::optional<TrimTarget> target = target_of(args, h);
     const Airframe af = airframe(dihedral_deg);
@@ -533,9 +540,7 @@ class Model {
     {
       py::gil_scoped_release unlocked;
       const Trim t = about(af, h, target);
-      Environment env;
-      if (t.steady) env.controls = t.steady->controls;
-      found = find_modes(af, airplane::linearize(af, t.t.state, env));
+      found = find_modes(af, airplane::linearize(af, t.t.state, t.environment()));
     }
     return modes_list(found, true);
   }
@@ -626,17 +631,19 @@ class Model {
     }
     py::dict controls_out, modes_out;
     for (auto& [n, v] : controls) controls_out[py::str(n)] = to_numpy(std::move(v));
-    for (auto& [n, v] : modes) modes_out[py::str(n)] = py::array_t<std::complex<double>>(
-                                   static_cast<py::ssize_t>(v.size()), v.data());
-    return py::dict("model"_a = name_, "cas_kt"_a = to_numpy(std::move(cas)),
-                    "trimmed"_a = py::module_::import("numpy").attr("array")(trimmed, "dtype"_a = "bool"), "message"_a = messages,
-                    "alpha_deg"_a = to_numpy(std::move(alpha)), "cl"_a = to_numpy(std::move(cl)),
-                    "gamma_deg"_a = to_numpy(std::move(gamma)),
-                    "throttle"_a = to_numpy(std::move(throttle)), "controls_deg"_a = controls_out,
-                    "neutral_dihedral_deg"_a = to_numpy(std::move(gamma0)),
-                    "rule_gamma0_deg"_a = to_numpy(std::move(rule)),
-                    "alpha_w_deg"_a = to_numpy(std::move(alpha_w)),
-                    "alpha_w0_deg"_a = to_numpy(std::move(alpha_w0)), "modes"_a = modes_out);
+    for (auto& [n, v] : modes)
+      modes_out[py::str(n)] =
+          py::array_t<std::complex<double>>(static_cast<py::ssize_t>(v.size()), v.data());
+    return py::dict(
+        "model"_a = name_, "cas_kt"_a = to_numpy(std::move(cas)),
+        "trimmed"_a = py::module_::import("numpy").attr("array")(trimmed, "dtype"_a = "bool"),
+        "message"_a = messages, "alpha_deg"_a = to_numpy(std::move(alpha)),
+        "cl"_a = to_numpy(std::move(cl)), "gamma_deg"_a = to_numpy(std::move(gamma)),
+        "throttle"_a = to_numpy(std::move(throttle)), "controls_deg"_a = controls_out,
+        "neutral_dihedral_deg"_a = to_numpy(std::move(gamma0)),
+        "rule_gamma0_deg"_a = to_numpy(std::move(rule)),
+        "alpha_w_deg"_a = to_numpy(std::move(alpha_w)),
+        "alpha_w0_deg"_a = to_numpy(std::move(alpha_w0)), "modes"_a = modes_out);
   }
 
   py::dict rule(std::optional<double> dihedral_deg, double altitude_ft) const {
@@ -650,9 +657,8 @@ class Model {
  private:
   // The note's glide, or the general trim of `target`.
   static Trim about(const Airframe& af, double altitude, const std::optional<TrimTarget>& target) {
-    if (!target) return Trim{af.name, airplane::trim(af, altitude), std::nullopt};
-    SteadyTrim s = airplane::trim(af, *target);
-    return Trim{af.name, s.flight, std::move(s)};
+    TrimStart s = trim_start(af, target, altitude);
+    return Trim{af.name, std::move(s.flight), std::move(s.steady)};
   }
 
   // The airframe compiled with the wing dihedral replaced, when given.
@@ -690,6 +696,54 @@ Model load(const py::object& path, const std::optional<std::map<std::string, dou
                                              *aero));
   }
   return Model(resolve(arg), std::move(overrides), model);
+}
+
+// The general trim's keywords (those of `airplane trim`) and their docstring: trim,
+// linearize, modes and simulate take them alike, keyword-only after their own parameters.
+constexpr const char* target_keywords_doc =
+    "cas_kt : float or None\n"
+    "    Keyword only; at most one of cas_kt, alpha_deg, cl: the trim's calibrated\n"
+    "    airspeed, kt (> 0). None of them: the note's power-off glide without controls.\n"
+    "alpha_deg : float or None\n"
+    "    The trim's body angle of attack, deg.\n"
+    "cl : float or None\n"
+    "    The trim's lift coefficient (> 0).\n"
+    "level : bool\n"
+    "    Level flight (the throttle an unknown; needs propulsion) instead of the glide.\n"
+    "turn_bank_deg : float or None\n"
+    "    A steady coordinated turn by its bank about the flight path, deg, positive to\n"
+    "    the right.\n"
+    "turn_rate_deg_s : float or None\n"
+    "    A steady coordinated turn by its rate, deg/s, positive to the right.\n"
+    "ignore_limits : bool\n"
+    "    Return a trim beyond the controls' travel (within_limits False) instead of\n"
+    "    raising.\n\n";
+
+// A Model method taking the trim's target first, as a function of the method's own
+// parameters followed by the seven keywords.
+template <typename R, typename... Own>
+auto with_target_keywords(R (Model::*method)(const TargetArgs&, Own...) const) {
+  return [method](const Model& self, Own... own, std::optional<double> cas_kt,
+                  std::optional<double> alpha_deg, std::optional<double> cl, bool level,
+                  std::optional<double> turn_bank_deg, std::optional<double> turn_rate_deg_s,
+                  bool ignore_limits) {
+    return (self.*method)(
+        TargetArgs{cas_kt, alpha_deg, cl, level, turn_bank_deg, turn_rate_deg_s, ignore_limits},
+        std::forward<Own>(own)...);
+  };
+}
+
+// Defines `name` from such a method: its own arguments `own` (py::arg), then the keywords;
+// the docstring is `doc_own` (summary and the own parameters), the keywords', `doc_returns`.
+template <typename Method, typename... OwnArgs>
+void def_with_target(py::class_<Model>& cls, const char* name, Method method,
+                     const std::string& doc_own, const std::string& doc_returns, OwnArgs&&... own) {
+  const std::string doc = doc_own + target_keywords_doc + doc_returns;
+  cls.def(name, with_target_keywords(method), std::forward<OwnArgs>(own)..., py::kw_only(),
+          py::arg("cas_kt") = py::none(), py::arg("alpha_deg") = py::none(),
+          py::arg("cl") = py::none(), py::arg("level") = false,
+          py::arg("turn_bank_deg") = py::none(), py::arg("turn_rate_deg_s") = py::none(),
+          py::arg("ignore_limits") = false, doc.c_str());
 }
 
 }  // namespace
@@ -785,10 +839,11 @@ void define_module(py::module_& m) {
            "within_limits, iterations).")
       .def("__repr__", &Trim::repr);
 
-  py::class_<Model>(m, "Model",
-                    "An airframe model read from its file (see load()). Immutable: every call\n"
-                    "compiles its own airframe, with the wing dihedral replaced when asked.")
-      .def_property_readonly("name", &Model::name, "The model's name (its [model] name).")
+  py::class_<Model> model(
+      m, "Model",
+      "An airframe model read from its file (see load()). Immutable: every call\n"
+      "compiles its own airframe, with the wing dihedral replaced when asked.");
+  model.def_property_readonly("name", &Model::name, "The model's name (its [model] name).")
       .def_property_readonly("file", &Model::file, "The model file it was read from.")
       .def_property_readonly("description", &Model::description,
                              "The model file's description (may be empty).")
@@ -816,199 +871,116 @@ void define_module(py::module_& m) {
            "    span_ft, dihedral_deg, htail_area_ft2, htail_arm_ft, fin_area_ft2, fin_arm_ft,\n"
            "    panel_count, mass_count, surfaces (list of dicts), controls (list of dicts:\n"
            "    name, panels), thrust (list of dicts: name, position_ft and from_cg_ft and\n"
-           "    direction as NumPy arrays, static_thrust_lbf, zero_thrust_speed_kt).")
-      .def(
-          "trim",
-          [](const Model& self, double altitude_ft, std::optional<double> dihedral_deg,
-             std::optional<double> cas_kt, std::optional<double> alpha_deg,
-             std::optional<double> cl, bool level, std::optional<double> turn_bank_deg,
-             std::optional<double> turn_rate_deg_s, bool ignore_limits) {
-            return self.trim(
-                altitude_ft, dihedral_deg,
-                {cas_kt, alpha_deg, cl, level, turn_bank_deg, turn_rate_deg_s, ignore_limits});
-          },
-          py::arg("altitude_ft") = default_altitude_ft, py::arg("dihedral_deg") = py::none(),
-          py::kw_only(), py::arg("cas_kt") = py::none(), py::arg("alpha_deg") = py::none(),
-          py::arg("cl") = py::none(), py::arg("level") = false,
-          py::arg("turn_bank_deg") = py::none(), py::arg("turn_rate_deg_s") = py::none(),
-          py::arg("ignore_limits") = false,
-          "The steady, straight, wings-level power-off glide; with cas_kt, alpha_deg or cl\n"
-          "the general trim of `airplane trim --cas-kt ...` (docs/equations.md, 'General\n"
-          "trim'): gliding or level, straight or in a coordinated turn, with the controls\n"
-          "named elevator (and aileron, rudder) and the throttle as unknowns.\n\n"
-          "Parameters\n"
-          "----------\n"
-          "altitude_ft : float\n"
-          "    Geometric altitude, ft (-16404 ... 262467, the standard atmosphere's range).\n"
-          "dihedral_deg : float or None\n"
-          "    Wing dihedral, deg (-90 ... 90), replacing the model file's (None: the file's).\n"
-          "cas_kt : float or None\n"
-          "    Keyword only; at most one of cas_kt, alpha_deg, cl: the trim's calibrated\n"
-          "    airspeed, kt (> 0).\n"
-          "alpha_deg : float or None\n"
-          "    The trim's body angle of attack, deg.\n"
-          "cl : float or None\n"
-          "    The trim's lift coefficient (> 0).\n"
-          "level : bool\n"
-          "    Level flight (the throttle an unknown; needs propulsion) instead of the glide.\n"
-          "turn_bank_deg : float or None\n"
-          "    A steady coordinated turn by its bank about the flight path, deg, positive to\n"
-          "    the right.\n"
-          "turn_rate_deg_s : float or None\n"
-          "    A steady coordinated turn by its rate, deg/s, positive to the right.\n"
-          "ignore_limits : bool\n"
-          "    Return a trim beyond the controls' travel (within_limits False) instead of\n"
-          "    raising.\n\n"
-          "Returns\n"
-          "-------\n"
-          "Trim\n"
-          "    alpha_deg, gamma_deg, theta_deg, cas_kt, tas_kt, eas_kt, cl, cd, residual, ...;\n"
-          "    with a target also controls_deg, throttle, load_factor, bank_deg, residuals,\n"
-          "    within_limits; as_dict() has every key of `airplane trim --json`.\n\n"
-          "Raises RuntimeFailure (a RuntimeError) when no steady flight exists (saying why:\n"
-          "stall, a control at its stop, not enough power, no convergence); InputError when\n"
-          "the model lacks a control the trim needs.")
-      .def(
-          "linearize",
-          [](const Model& self, std::optional<double> dihedral_deg, double altitude_ft,
-             std::optional<double> cas_kt, std::optional<double> alpha_deg,
-             std::optional<double> cl, bool level, std::optional<double> turn_bank_deg,
-             std::optional<double> turn_rate_deg_s, bool ignore_limits) {
-            return self.linearize(
-                dihedral_deg, altitude_ft,
-                {cas_kt, alpha_deg, cl, level, turn_bank_deg, turn_rate_deg_s, ignore_limits});
-          },
-          py::arg("dihedral_deg") = py::none(), py::arg("altitude_ft") = default_altitude_ft,
-          py::kw_only(), py::arg("cas_kt") = py::none(), py::arg("alpha_deg") = py::none(),
-          py::arg("cl") = py::none(), py::arg("level") = false,
-          py::arg("turn_bank_deg") = py::none(), py::arg("turn_rate_deg_s") = py::none(),
-          py::arg("ignore_limits") = false,
-          "The linear model d(dx)/dt = A dx + B du about the trim (the glide, or the general\n"
-          "trim of the keywords, as trim() takes them), like `airplane modes --json`.\n\n"
-          "Parameters\n"
-          "----------\n"
-          "dihedral_deg : float or None\n"
-          "    Wing dihedral, deg, replacing the model file's (None: the file's).\n"
-          "altitude_ft : float\n"
-          "    Altitude of the trim, ft.\n"
-          "cas_kt : float or None\n"
-          "    Keyword only; at most one of cas_kt, alpha_deg, cl: the trim's calibrated\n"
-          "    airspeed, kt (> 0).\n"
-          "alpha_deg : float or None\n"
-          "    The trim's body angle of attack, deg.\n"
-          "cl : float or None\n"
-          "    The trim's lift coefficient (> 0).\n"
-          "level : bool\n"
-          "    Level flight (the throttle an unknown; needs propulsion) instead of the glide.\n"
-          "turn_bank_deg : float or None\n"
-          "    A steady coordinated turn by its bank about the flight path, deg, positive to\n"
-          "    the right.\n"
-          "turn_rate_deg_s : float or None\n"
-          "    A steady coordinated turn by its rate, deg/s, positive to the right.\n"
-          "ignore_limits : bool\n"
-          "    Return a trim beyond the controls' travel (within_limits False) instead of\n"
-          "    raising.\n"
-          "\n"
-          "Returns\n"
-          "-------\n"
-          "dict\n"
-          "    A (8x8 NumPy array, SI units of linear_states), B (8 x inputs: per rad of each\n"
-          "    control, per unit of throttle), states (the 8 names), inputs (the controls'\n"
-          "    names, then 'throttle' where there is propulsion), trim (dict),\n"
-          "    density_kg_m3, equilibrium_residual.")
-      .def("simulate", &Model::simulate, py::arg("dihedral_deg") = py::none(),
-           py::arg("sideslip_deg") = py::none(), py::arg("dt") = 0.01, py::arg("duration") = 100.0,
-           py::arg("integrator") = "euler", py::arg("every") = 1,
-           py::arg("altitude_ft") = default_altitude_ft, py::arg("inputs") = py::none(),
-           py::arg("bank_deg") = py::none(),
-           "Flies the nonlinear model from trim plus a sideslip: by default the note's run\n"
-           "(1 deg of sideslip, 100 s at dt = 0.01 s with the note's first-order scheme).\n"
-           "Releases the GIL while it flies.\n\n"
-           "Parameters\n"
-           "----------\n"
-           "dihedral_deg : float or None\n"
-           "    Wing dihedral, deg, replacing the model file's (None: the file's).\n"
-           "sideslip_deg : float or None\n"
-           "    Initial sideslip, deg (positive: air from the right), -90 ... 90 (None: 1 deg,\n"
-           "    the note's; 0 with bank_deg).\n"
-           "inputs : str, os.PathLike, list of dict, or None\n"
-           "    Pilot inputs added to the start's controls: an inputs file (docs/inputs.md),\n"
-           "    or one dict per input with the file's keys, e.g. [{'control': 'elevator',\n"
-           "    'type': 'doublet', 'start_s': 1.0, 'duration_s': 1.0, 'amplitude_deg': 2.0}].\n"
-           "bank_deg : float or None\n"
-           "    Start banked: the trim turned by this angle, deg (right wing down), about the\n"
-           "    wind axis (airspeed, alpha, sideslip unchanged) and released: the spiral\n"
-           "    check.\n"
-           "dt : float\n"
-           "    Time step, s (dopri5: the output interval), > 0.\n"
-           "duration : float\n"
-           "    Flight time, s, >= 0.\n"
-           "integrator : str\n"
-           "    'euler' (the note's semi-implicit Euler), 'rk4' or 'dopri5' (adaptive).\n"
-           "every : int\n"
-           "    Keep one row every `every` steps (>= 1); the first and last state are kept.\n"
-           "altitude_ft : float\n"
-           "    Start altitude, ft.\n\n"
-           "Returns\n"
-           "-------\n"
-           "dict of str to numpy.ndarray (float64)\n"
-           "    One array per column of `airplane simulate`'s CSV, keyed by flight_columns:\n"
-           "    t_s, p_rad_s, q_rad_s, r_rad_s, phi_deg, theta_deg, psi_deg, alpha_deg,\n"
-           "    beta_deg, tas_kt, cas_kt, altitude_ft, x_ft, y_ft, u_ft_s, v_ft_s, w_ft_s;\n"
-           "    then, for a model with controls, delta_<name>_deg per control: the\n"
-           "    deflection applied (start value plus inputs), and `throttle` for a model\n"
-           "    with thrust items.\n"
-           "    A flight that stops early (at the ground, say) returns the history up to the\n"
-           "    stop and warns (RuntimeWarning) why.")
-      .def(
-          "modes",
-          [](const Model& self, std::optional<double> dihedral_deg, double altitude_ft,
-             std::optional<double> cas_kt, std::optional<double> alpha_deg,
-             std::optional<double> cl, bool level, std::optional<double> turn_bank_deg,
-             std::optional<double> turn_rate_deg_s, bool ignore_limits) {
-            return self.modes(
-                dihedral_deg, altitude_ft,
-                {cas_kt, alpha_deg, cl, level, turn_bank_deg, turn_rate_deg_s, ignore_limits});
-          },
-          py::arg("dihedral_deg") = py::none(), py::arg("altitude_ft") = default_altitude_ft,
-          py::kw_only(), py::arg("cas_kt") = py::none(), py::arg("alpha_deg") = py::none(),
-          py::arg("cl") = py::none(), py::arg("level") = false,
-          py::arg("turn_bank_deg") = py::none(), py::arg("turn_rate_deg_s") = py::none(),
-          py::arg("ignore_limits") = false,
-          "Linearises about the trimmed glide (or the general trim of the keywords, as\n"
-          "trim() takes them) and names the modes by their eigenvectors.\n\n"
-          "Parameters\n"
-          "----------\n"
-          "dihedral_deg : float or None\n"
-          "    Wing dihedral, deg, replacing the model file's (None: the file's).\n"
-          "altitude_ft : float\n"
-          "    Altitude of the glide, ft.\n"
-          "cas_kt : float or None\n"
-          "    Keyword only; at most one of cas_kt, alpha_deg, cl: the trim's calibrated\n"
-          "    airspeed, kt (> 0).\n"
-          "alpha_deg : float or None\n"
-          "    The trim's body angle of attack, deg.\n"
-          "cl : float or None\n"
-          "    The trim's lift coefficient (> 0).\n"
-          "level : bool\n"
-          "    Level flight (the throttle an unknown; needs propulsion) instead of the glide.\n"
-          "turn_bank_deg : float or None\n"
-          "    A steady coordinated turn by its bank about the flight path, deg, positive to\n"
-          "    the right.\n"
-          "turn_rate_deg_s : float or None\n"
-          "    A steady coordinated turn by its rate, deg/s, positive to the right.\n"
-          "ignore_limits : bool\n"
-          "    Return a trim beyond the controls' travel (within_limits False) instead of\n"
-          "    raising.\n\n"
-          "Returns\n"
-          "-------\n"
-          "list of dict\n"
-          "    In the order short_period, phugoid, roll, dutch_roll, spiral (then any\n"
-          "    other), each with name, eigenvalue (complex, 1/s; for an oscillation the\n"
-          "    member with imag > 0), real_per_s, imag_rad_s, natural_frequency_rad_s,\n"
-          "    damping_ratio, period_s, time_to_half_s, time_to_double_s (NaN when not\n"
-          "    applicable), oscillatory, stable, lateral_share, eigenvector (complex NumPy\n"
-          "    array of 8, in the units of linear_states) and states (its 8 state names).")
+           "    direction as NumPy arrays, static_thrust_lbf, zero_thrust_speed_kt).");
+
+  def_with_target(
+      model, "trim", &Model::trim,
+      "The steady, straight, wings-level power-off glide; with cas_kt, alpha_deg or cl\n"
+      "the general trim of `airplane trim --cas-kt ...` (docs/equations.md, 'General\n"
+      "trim'): gliding or level, straight or in a coordinated turn, with the controls\n"
+      "named elevator (and aileron, rudder) and the throttle as unknowns.\n\n"
+      "Parameters\n"
+      "----------\n"
+      "altitude_ft : float\n"
+      "    Geometric altitude, ft (-16404 ... 262467, the standard atmosphere's range).\n"
+      "dihedral_deg : float or None\n"
+      "    Wing dihedral, deg (-90 ... 90), replacing the model file's (None: the file's).\n",
+      "Returns\n"
+      "-------\n"
+      "Trim\n"
+      "    alpha_deg, gamma_deg, theta_deg, cas_kt, tas_kt, eas_kt, cl, cd, residual, ...;\n"
+      "    with a target also controls_deg, throttle, load_factor, bank_deg, residuals,\n"
+      "    within_limits; as_dict() has every key of `airplane trim --json`.\n\n"
+      "Raises RuntimeFailure (a RuntimeError) when no steady flight exists (saying why:\n"
+      "stall, a control at its stop, not enough power, no convergence); InputError when\n"
+      "the model lacks a control the trim needs.",
+      py::arg("altitude_ft") = default_altitude_ft, py::arg("dihedral_deg") = py::none());
+  def_with_target(
+      model, "linearize", &Model::linearize,
+      "The linear model d(dx)/dt = A dx + B du about the trim (the glide, or the general\n"
+      "trim of the keywords, as trim() takes them), like `airplane modes --json`.\n\n"
+      "Parameters\n"
+      "----------\n"
+      "dihedral_deg : float or None\n"
+      "    Wing dihedral, deg, replacing the model file's (None: the file's).\n"
+      "altitude_ft : float\n"
+      "    Altitude of the trim, ft.\n",
+      "Returns\n"
+      "-------\n"
+      "dict\n"
+      "    A (8x8 NumPy array, SI units of linear_states), B (8 x inputs: per rad of each\n"
+      "    control, per unit of throttle), states (the 8 names), inputs (the controls'\n"
+      "    names, then 'throttle' where there is propulsion), trim (dict),\n"
+      "    density_kg_m3, equilibrium_residual.",
+      py::arg("dihedral_deg") = py::none(), py::arg("altitude_ft") = default_altitude_ft);
+  def_with_target(
+      model, "simulate", &Model::simulate,
+      "Flies the nonlinear model from trim plus a sideslip: by default the note's run\n"
+      "(the power-off glide, 1 deg of sideslip, 100 s at dt = 0.01 s with the note's\n"
+      "first-order scheme); with cas_kt, alpha_deg or cl from the general trim of the\n"
+      "keywords (as trim() takes them), its controls and throttle held. Releases the GIL\n"
+      "while it flies.\n\n"
+      "Parameters\n"
+      "----------\n"
+      "dihedral_deg : float or None\n"
+      "    Wing dihedral, deg, replacing the model file's (None: the file's).\n"
+      "sideslip_deg : float or None\n"
+      "    Initial sideslip, deg (positive: air from the right), -90 ... 90 (None: 1 deg,\n"
+      "    the note's; 0 with bank_deg).\n"
+      "dt : float\n"
+      "    Time step, s (dopri5: the output interval), > 0.\n"
+      "duration : float\n"
+      "    Flight time, s, >= 0.\n"
+      "integrator : str\n"
+      "    'euler' (the note's semi-implicit Euler), 'rk4' or 'dopri5' (adaptive).\n"
+      "every : int\n"
+      "    Keep one row every `every` steps (>= 1); the first and last state are kept.\n"
+      "altitude_ft : float\n"
+      "    Start altitude, ft.\n"
+      "inputs : str, os.PathLike, list of dict, or None\n"
+      "    Pilot inputs added to the start's controls: an inputs file (docs/inputs.md),\n"
+      "    or one dict per input with the file's keys, e.g. [{'control': 'elevator',\n"
+      "    'type': 'doublet', 'start_s': 1.0, 'duration_s': 1.0, 'amplitude_deg': 2.0}].\n"
+      "bank_deg : float or None\n"
+      "    Start banked: the trim turned by this angle, deg (right wing down), about the\n"
+      "    wind axis (airspeed, alpha, sideslip unchanged) and released: the spiral\n"
+      "    check.\n",
+      "Returns\n"
+      "-------\n"
+      "dict of str to numpy.ndarray (float64)\n"
+      "    One array per column of `airplane simulate`'s CSV, keyed by flight_columns:\n"
+      "    t_s, p_rad_s, q_rad_s, r_rad_s, phi_deg, theta_deg, psi_deg, alpha_deg,\n"
+      "    beta_deg, tas_kt, cas_kt, altitude_ft, x_ft, y_ft, u_ft_s, v_ft_s, w_ft_s;\n"
+      "    then, for a model with controls, delta_<name>_deg per control: the\n"
+      "    deflection applied (start value plus inputs), and `throttle` for a model\n"
+      "    with thrust items.\n"
+      "    A flight that stops early (at the ground, say) returns the history up to the\n"
+      "    stop and warns (RuntimeWarning) why.",
+      py::arg("dihedral_deg") = py::none(), py::arg("sideslip_deg") = py::none(),
+      py::arg("dt") = 0.01, py::arg("duration") = 100.0, py::arg("integrator") = "euler",
+      py::arg("every") = 1, py::arg("altitude_ft") = default_altitude_ft,
+      py::arg("inputs") = py::none(), py::arg("bank_deg") = py::none());
+  def_with_target(
+      model, "modes", &Model::modes,
+      "Linearises about the trimmed glide (or the general trim of the keywords, as\n"
+      "trim() takes them) and names the modes by their eigenvectors.\n\n"
+      "Parameters\n"
+      "----------\n"
+      "dihedral_deg : float or None\n"
+      "    Wing dihedral, deg, replacing the model file's (None: the file's).\n"
+      "altitude_ft : float\n"
+      "    Altitude of the glide, ft.\n",
+      "Returns\n"
+      "-------\n"
+      "list of dict\n"
+      "    In the order short_period, phugoid, roll, dutch_roll, spiral (then any\n"
+      "    other), each with name, eigenvalue (complex, 1/s; for an oscillation the\n"
+      "    member with imag > 0), real_per_s, imag_rad_s, natural_frequency_rad_s,\n"
+      "    damping_ratio, period_s, time_to_half_s, time_to_double_s (NaN when not\n"
+      "    applicable), oscillatory, stable, lateral_share, eigenvector (complex NumPy\n"
+      "    array of 8, in the units of linear_states) and states (its 8 state names).",
+      py::arg("dihedral_deg") = py::none(), py::arg("altitude_ft") = default_altitude_ft);
+  model
       .def("sweep", &Model::sweep, py::arg("dihedral_deg") = py::make_tuple(0.0, 8.0, 1.0),
            py::arg("threads") = 0, py::arg("altitude_ft") = default_altitude_ft,
            "The note's study for a range of wing dihedral angles (its Fig. 4): for each, trim,\n"

@@ -781,4 +781,12 @@ SteadyTrim trim(const Airframe& af, const TrimTarget& target, const Environment&
   return out;
 }
 
+TrimStart trim_start(const Airframe& af, const std::optional<TrimTarget>& target, double altitude_m,
+                     const Environment& env) {
+  if (!target) return {trim(af, altitude_m, env), std::nullopt};
+  SteadyTrim s = trim(af, *target, env);
+  TrimResult flight = s.flight;
+  return {std::move(flight), std::move(s)};
+}
+
 }  // namespace airplane

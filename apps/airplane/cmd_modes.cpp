@@ -20,11 +20,11 @@ int run(const Options& o) {
   const LoadedModel m = load(o.model);
   // The note's glide, or the general trim of the options with its controls.
   const std::optional<TrimTarget> target = trim_target(o.trim, o.altitude_ft);
-  std::optional<SteadyTrim> steady;
-  if (target) steady = trim(m.airframe, *target);
-  const TrimResult t = steady ? steady->flight : trim(m.airframe, o.altitude_ft * u::ft);
+  const TrimStart start = trim_start(m.airframe, target, o.altitude_ft * u::ft);
+  const std::optional<SteadyTrim>& steady = start.steady;
+  const TrimResult& t = start.flight;
   Environment env;
-  if (steady) env.controls = steady->controls;
+  env.controls = start.controls();
   const Linearization lin = linearize(m.airframe, t.state, env);
   const std::vector<Mode> modes = find_modes(m.airframe, lin);
   if (o.model.json) {

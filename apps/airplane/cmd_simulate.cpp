@@ -18,6 +18,7 @@ namespace u = units;
 
 struct Options {
   ModelOptions model;
+  TrimOptions trim;
   double altitude_ft = default_altitude_ft;
   double sideslip_deg = 1.0;
   std::optional<double> bank_deg;
@@ -51,12 +52,23 @@ int run(const Options& o) {
   ControlSchedule schedule;
   if (!o.inputs.empty()) schedule = compile_schedule(m.airframe, read_inputs_file(o.inputs));
   f.schedule = &schedule;
-  // The start: the trim with a sideslip (the note's 1 deg; none for a bank release unless
-  // --sideslip-deg is given), banked about the wind axis when asked; or the --initial state.
+  // The start: the trim (the note's glide, or the general trim of --cas-kt, --alpha-deg or
+  // --cl, flown with its controls and throttle) with a sideslip (the note's 1 deg; none for a
+  // bank release unless --sideslip-deg is given), banked about the wind axis when asked; or
+  // the --initial state.
+  const std::optional<TrimTarget> target = trim_target(o.trim, o.altitude_ft);
+  if (target && !o.initial.empty())
+    throw InputError(
+        "--initial: expected either a start state or a trim to start from (--cas-kt, "
+        "--alpha-deg or --cl), found both");
   const double sideslip_deg = (o.bank_deg && !o.sideslip_given) ? 0.0 : o.sideslip_deg;
   State x0;
+  std::optional<SteadyTrim> steady;
   if (o.initial.empty()) {
-    x0 = with_sideslip(trim(m.airframe, o.altitude_ft * u::ft), sideslip_deg * u::deg);
+    TrimStart start = trim_start(m.airframe, target, o.altitude_ft * u::ft);
+    f.environment.controls = start.controls();
+    steady = std::move(start.steady);
+    x0 = with_sideslip(start.flight, sideslip_deg * u::deg);
     if (o.bank_deg) x0 = with_bank(x0, *o.bank_deg * u::deg);
   } else {
     x0 = read_initial_file(o.initial);
@@ -115,6 +127,7 @@ int run(const Options& o) {
                 {"inputs", o.inputs},
                 {"sideslip_deg", from_trim ? Json(sideslip_deg) : Json()},
                 {"bank_deg", from_trim && o.bank_deg ? Json(*o.bank_deg) : Json()},
+                {"trim", steady ? to_json(*steady) : Json()},
                 {"integrator", to_string(f.method)},
                 {"dt_s", o.dt},
                 {"t_end_s", r.t},
@@ -151,8 +164,10 @@ void add_simulate(CLI::App& app, Registry& r) {
   CLI::App* cmd = app.add_subcommand(
       "simulate",
       "fly the nonlinear model and write its history as CSV (the note's run by "
-      "default: trim, 1 deg sideslip, 100 s, dt 0.01 s, the note's Euler scheme)");
+      "default: trim, 1 deg sideslip, 100 s, dt 0.01 s, the note's Euler scheme); with "
+      "--cas-kt, --alpha-deg or --cl from the general trim, its controls held");
   add_model_options(cmd, o->model);
+  add_trim_options(cmd, o->trim);
   add_altitude_option(cmd, o->altitude_ft);
   CLI::Option* sideslip = cmd->add_option("--sideslip-deg", o->sideslip_deg,
                                           "initial sideslip, deg (default 1; 0 with --bank-deg)")

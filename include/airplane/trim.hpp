@@ -156,6 +156,21 @@ struct SteadyTrim {
 /// method not converging (with the residual).
 SteadyTrim trim(const Airframe& airframe, const TrimTarget& target, const Environment& env = {});
 
+/// The trim a flight, a linearisation or a study starts from: the note's power-off glide
+/// without controls when there is no target, else the general trim of the target.
+struct TrimStart {
+  TrimResult flight;                 ///< the trimmed flight: state, alpha, airspeed, ...
+  std::optional<SteadyTrim> steady;  ///< the general trim, when there was a target
+  /// The controls that hold the trim (none for the glide): Environment::controls of a flight
+  /// or a linearisation about it.
+  Controls controls() const { return steady ? steady->controls : Controls{}; }
+};
+
+/// trim(airframe, altitude_m, env) without a target, trim(airframe, *target, env) with one
+/// (target->altitude is the altitude then; `altitude_m` is not used).
+TrimStart trim_start(const Airframe& airframe, const std::optional<TrimTarget>& target,
+                     double altitude_m, const Environment& env = {});
+
 /// The convergence tolerance of the general trim: the largest residual (dimensionless) it
 /// accepts.
 inline constexpr double trim_tolerance = 1e-10;

@@ -2,10 +2,11 @@
 the general trim of docs/equations.md, "General trim", end to end."""
 
 import math
+import os
 
 import pytest
 
-from test_cli import MODELS, run, run_json
+from test_cli import MODELS, read_csv, run, run_json
 
 CONTROLS = str(MODELS / "cessna150-controls.toml")
 SAILPLANE = str(MODELS.parent / "examples" / "sailplane.avl")
@@ -101,3 +102,67 @@ def test_a_model_without_an_elevator_says_so():
     p = run("trim", "--cas-kt", 80, check=False)
     assert p.returncode == 2
     assert "expected the control elevator" in p.stderr and "found the controls: none" in p.stderr
+
+
+def test_modes_linearise_about_the_general_trim():
+    # The issue's example: modes about C_L = 0.6 at sea level, with B per control.
+    m = run_json("modes", CONTROLS, "--cl", 0.6, "--altitude-ft", 0)
+    trim = run_json("trim", CONTROLS, "--cl", 0.6, "--altitude-ft", 0)
+    assert m["trim"]["cl"] == pytest.approx(0.6, rel=1e-9)
+    assert m["trim"]["controls_deg"] == trim["controls_deg"]
+    assert m["trim"]["cas_kt"] == trim["cas_kt"]
+    assert [i["name"] for i in m["inputs"]] == ["aileron", "elevator", "rudder", "throttle"]
+    assert len(m["input_matrix"]) == 8 and all(len(r) == 4 for r in m["input_matrix"])
+    assert m["equilibrium_residual"] < 1e-6
+    names = [mode["name"] for mode in m["modes"]]
+    assert names[:5] == ["short_period", "phugoid", "roll", "dutch_roll", "spiral"]
+    # Slower than the note's glide (83 kt): another linearisation, not the glide's.
+    glide = run_json("modes", CONTROLS)
+    assert m["trim"]["cas_kt"] < 75 < glide["trim"]["cas_kt"]
+    assert m["matrix"] != glide["matrix"]
+    # An imported AVL model with its elevator, in level flight is refused (no propulsion),
+    # gliding it linearises with its own controls' names.
+    avl = run_json("modes", SAILPLANE, "--cas-kt", 50)
+    assert "elevator" in [i["name"] for i in avl["inputs"]]
+    assert avl["trim"]["cas_kt"] == pytest.approx(50.0, rel=1e-9)
+
+
+def test_simulate_from_the_general_trim_holds_it():
+    # Level flight at 60 kt with its elevator and throttle held, no disturbance: it stays.
+    trim = run_json("trim", CONTROLS, "--cas-kt", 60, "--level")
+    args = ["simulate", CONTROLS, "--cas-kt", 60, "--level", "--sideslip-deg", 0,
+            "--duration", 20, "--integrator", "rk4", "--every", 100]
+    rows = read_csv(run(*args).stdout)
+    assert len(rows) == 21
+    for r in rows:
+        assert r["delta_elevator_deg"] == pytest.approx(trim["controls_deg"]["elevator"],
+                                                        abs=1e-9)
+        assert r["throttle"] == pytest.approx(trim["throttle"], abs=1e-9)
+        assert r["cas_kt"] == pytest.approx(60.0, abs=0.01)
+        assert r["altitude_ft"] == pytest.approx(5000.0, abs=0.5)
+        assert r["alpha_deg"] == pytest.approx(trim["alpha_deg"], abs=1e-3)
+    summary = run_json(*args, "-o", os.devnull)
+    assert summary["trim"]["controls_deg"] == trim["controls_deg"]
+    # A steady 30 deg turn: the bank stays and the heading turns at the trim's rate.
+    turn = run_json("trim", CONTROLS, "--cas-kt", 83, "--turn-bank-deg", 30)
+    rows = read_csv(run("simulate", CONTROLS, "--cas-kt", 83, "--turn-bank-deg", 30,
+                        "--sideslip-deg", 0, "--duration", 10, "--integrator", "rk4").stdout)
+    assert rows[0]["phi_deg"] == pytest.approx(turn["roll_deg"], abs=1e-6)
+    assert rows[-1]["phi_deg"] == pytest.approx(turn["roll_deg"], abs=0.05)
+    assert rows[-1]["psi_deg"] - rows[0]["psi_deg"] == pytest.approx(
+        10 * turn["turn_rate_deg_s"], rel=2e-3)
+    assert rows[-1]["delta_aileron_deg"] == pytest.approx(turn["controls_deg"]["aileron"])
+    # Without a target the start is the note's glide, as before.
+    assert read_csv(run("simulate", CONTROLS, "--duration", 0).stdout)[0]["alpha_deg"] == \
+        pytest.approx(-1.895796668, abs=1e-9)
+
+
+def test_simulate_trim_options_need_a_speed_and_no_initial_state(tmp_path):
+    p = run("simulate", CONTROLS, "--level", check=False)
+    assert p.returncode == 2 and "--level: expected it with the trim's speed" in p.stderr
+    initial = tmp_path / "x0.toml"
+    initial.write_text("velocity_body_ft_s = [150, 0, 0]\nrates_body_deg_s = [0, 0, 0]\n"
+                       "euler_deg = [0, 0, 0]\naltitude_ft = 3000\n")
+    p = run("simulate", CONTROLS, "--cas-kt", 60, "--initial", initial, check=False)
+    assert p.returncode == 2
+    assert "--initial: expected either a start state or a trim to start from" in p.stderr

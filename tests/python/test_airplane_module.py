@@ -471,6 +471,26 @@ def test_general_trim_returns_what_the_cli_returns():
         m.trim(cas_kt=80, cl=0.5)
 
 
+def test_simulate_from_the_general_trim_equals_the_cli():
+    m = airplane.load("cessna150-controls")
+    t = m.trim(cas_kt=60, level=True)
+    h = m.simulate(cas_kt=60, level=True, sideslip_deg=0, duration=2, integrator="rk4")
+    assert np.all(h["delta_elevator_deg"] == t.controls_deg["elevator"])
+    assert np.all(h["throttle"] == t.throttle)
+    assert h["cas_kt"][0] == pytest.approx(60.0, rel=1e-9)
+    assert np.max(np.abs(h["altitude_ft"] - 5000.0)) < 0.1  # level flight stays level
+    p = subprocess.run([BIN, "simulate", "cessna150-controls", "--cas-kt", "60", "--level",
+                        "--sideslip-deg", "0", "--duration", "2", "--integrator", "rk4"],
+                       capture_output=True, text=True, check=True)
+    rows = list(csv.DictReader(io.StringIO(p.stdout)))
+    for i in [0, 100, 200]:
+        for k in rows[0]:
+            assert h[k][i] == pytest.approx(float(rows[i][k]), rel=1e-8, abs=1e-12), k
+    # The keywords are those of trim(): checked alike.
+    with pytest.raises(airplane.InputError, match="level: expected it with the trim's speed"):
+        m.simulate(level=True)
+
+
 def test_linearize_gives_a_and_b_as_arrays():
     m = airplane.load("cessna150-controls")
     lin = m.linearize(cl=0.6, altitude_ft=0)
