@@ -603,7 +603,7 @@ class Model {
         if (std::find(mode_names.begin(), mode_names.end(), m.name) == mode_names.end())
           mode_names.push_back(m.name);
     std::map<std::string, std::vector<std::complex<double>>> modes;
-    py::list trimmed, messages;
+    py::list trimmed, messages, notes;
     for (const EnvelopeCase& c : cases) {
       const bool t = c.trimmed;
       const TrimResult& f = c.trim.flight;
@@ -628,6 +628,7 @@ class Model {
       }
       trimmed.append(t);
       messages.append(c.message);
+      notes.append(c.neutral.message);
     }
     py::dict controls_out, modes_out;
     for (auto& [n, v] : controls) controls_out[py::str(n)] = to_numpy(std::move(v));
@@ -643,7 +644,48 @@ class Model {
         "neutral_dihedral_deg"_a = to_numpy(std::move(gamma0)),
         "rule_gamma0_deg"_a = to_numpy(std::move(rule)),
         "alpha_w_deg"_a = to_numpy(std::move(alpha_w)),
-        "alpha_w0_deg"_a = to_numpy(std::move(alpha_w0)), "modes"_a = modes_out);
+        "alpha_w0_deg"_a = to_numpy(std::move(alpha_w0)), "modes"_a = modes_out,
+        "neutral_dihedral_note"_a = notes);
+  }
+
+  // The trim speed polar, like `airplane envelope --elevator-deg ... --json`'s "polar".
+  py::dict trim_speed_polar(const py::object& elevator_deg, bool level, double altitude_ft,
+                            int threads) const {
+    if (threads < 0)
+      throw InputError({"threads"},
+                       fmt::format("expected 0 (all cores) or more, found {}", threads));
+    std::vector<double> elevators;
+    for (double d : sweep_values(elevator_deg, "elevator_deg")) elevators.push_back(d * u::deg);
+    const double h = altitude_m(altitude_ft);
+    std::vector<TrimSpeedPoint> points;
+    {
+      py::gil_scoped_release unlocked;
+      points = airplane::trim_speed_polar(spec_, elevators, h, level, threads);
+    }
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    std::vector<double> elevator, cas, alpha, cl, gamma, throttle;
+    py::list trimmed, within, messages;
+    for (const TrimSpeedPoint& p : points) {
+      const bool t = p.trimmed;
+      const TrimResult& f = p.trim.flight;
+      elevator.push_back(p.elevator / u::deg);
+      cas.push_back(t ? f.cas / u::kt : nan);
+      alpha.push_back(t ? f.alpha / u::deg : nan);
+      cl.push_back(t ? f.cl : nan);
+      gamma.push_back(t ? f.gamma / u::deg : nan);
+      throttle.push_back(t ? p.trim.throttle : nan);
+      trimmed.append(t);
+      within.append(t && p.trim.within_limits);
+      messages.append(p.message);
+    }
+    const py::object array = py::module_::import("numpy").attr("array");
+    return py::dict("model"_a = name_, "elevator_deg"_a = to_numpy(std::move(elevator)),
+                    "trimmed"_a = array(trimmed, "dtype"_a = "bool"),
+                    "within_limits"_a = array(within, "dtype"_a = "bool"), "message"_a = messages,
+                    "cas_kt"_a = to_numpy(std::move(cas)),
+                    "alpha_deg"_a = to_numpy(std::move(alpha)), "cl"_a = to_numpy(std::move(cl)),
+                    "gamma_deg"_a = to_numpy(std::move(gamma)),
+                    "throttle"_a = to_numpy(std::move(throttle)));
   }
 
   py::dict rule(std::optional<double> dihedral_deg, double altitude_ft) const {
@@ -1025,8 +1067,31 @@ void define_module(py::module_& m) {
            "    model; NumPy arrays, one entry per speed (NaN where there is no trim):\n"
            "    cas_kt, trimmed (bool), alpha_deg, cl, gamma_deg, throttle,\n"
            "    neutral_dihedral_deg, rule_gamma0_deg, alpha_w_deg, alpha_w0_deg; message (list:\n"
-           "    why a speed has no trim); controls_deg and modes (dicts of arrays by control\n"
-           "    and mode name; the modes' complex eigenvalues, 1/s).")
+           "    why a speed has no trim); neutral_dihedral_note (list: why no neutral dihedral\n"
+           "    was found, '' where one was); controls_deg and modes (dicts of arrays by\n"
+           "    control and mode name; the modes' complex eigenvalues, 1/s). The rule takes\n"
+           "    the model's own kappa (eq. 24 over its strips), as rule() does.")
+      .def("trim_speed_polar", &Model::trim_speed_polar,
+           py::arg("elevator_deg") = py::make_tuple(-10.0, 4.0, 2.0), py::arg("level") = false,
+           py::arg("altitude_ft") = default_altitude_ft, py::arg("threads") = 0,
+           "The trim speed polar, like `airplane envelope --elevator-deg ... --json`'s\n"
+           "polar: for each elevator deflection held, the steady straight flight it trims\n"
+           "(the power-off glide, or level flight with the throttle an unknown).\n\n"
+           "Parameters\n"
+           "----------\n"
+           "elevator_deg : (FROM, TO, STEP), 'FROM:TO:STEP', a number or a list\n"
+           "    Elevator deflections, deg (negative: trailing edge up).\n"
+           "level : bool\n"
+           "    Level flight (the model needs propulsion); else the power-off glide.\n"
+           "altitude_ft : float\n"
+           "threads : int\n"
+           "    0: all cores.\n\n"
+           "Returns\n"
+           "-------\n"
+           "dict\n"
+           "    model; NumPy arrays, one entry per elevator (NaN where there is no trim):\n"
+           "    elevator_deg, trimmed and within_limits (bool), cas_kt, alpha_deg, cl,\n"
+           "    gamma_deg, throttle; message (list: why an elevator has no trim).")
       .def("rule", &Model::rule, py::arg("dihedral_deg") = py::none(),
            py::arg("altitude_ft") = default_altitude_ft,
            "The note's rule of thumb Gamma0 = kappa (b / l_f) (alpha_w - alpha_w0), eq. (1),\n"

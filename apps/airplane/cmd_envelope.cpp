@@ -18,6 +18,7 @@ struct Options {
   ModelOptions model;
   std::string cas = "60:110:10";  // kt
   std::string elevator;           // deg, FROM:TO:STEP (empty: no polar)
+  std::string wing_of;            // a model whose wing replaces the model's (empty: its own)
   double altitude_ft = default_altitude_ft;
   bool level = false;
   int threads = 0;
@@ -28,7 +29,11 @@ std::string number_or_dash(double v, int decimals) {
 }
 
 int run(const Options& o) {
-  const LoadedModel m = load(o.model);
+  LoadedModel m = load(o.model);
+  if (!o.wing_of.empty()) {
+    m.spec = with_wing_of(m.spec, read_any_model(o.wing_of));
+    m.airframe = compile(m.spec);
+  }
   EnvelopeOptions e;
   for (double v : parse_range(o.cas, "--cas-kt", 1000)) {
     if (!(v > 0.0))
@@ -89,7 +94,11 @@ int run(const Options& o) {
   }
   fmt::print(
       "  (degrees; Gamma0 sim: the dihedral at which the spiral eigenvalue crosses zero, "
-      "each dihedral trimmed at that speed; rule: kappa (b/l_f)(alpha_w - alpha_w0))\n");
+      "each dihedral trimmed at that speed; rule: kappa (b/l_f)(alpha_w - alpha_w0) with the "
+      "model's own kappa, eq. 24 over its strips)\n");
+  for (const EnvelopeCase& c : cases)
+    if (c.trimmed && !c.neutral.found)
+      fmt::print("  {:.1f} kt, no Gamma0 sim: {}\n", c.cas / u::kt, c.neutral.message);
   if (!polar.empty()) {
     fmt::print("\ntrim speed polar\n  {:>12} {:>8} {:>8} {:>8} {:>8}\n", "elevator, deg", "CAS, kt",
                "alpha", "C_L", "throttle");
@@ -125,6 +134,10 @@ void add_envelope(CLI::App& app, Registry& r) {
   cmd->add_flag("--level", o->level,
                 "level flight, the throttle an unknown (the model needs propulsion); default: "
                 "the power-off glide");
+  cmd->add_option("--wing-of", o->wing_of,
+                  "fly the model with the wing of this model (file or bundled name) in place of "
+                  "its own, e.g. cessna150-elliptic: the planforms of the note's Section IV on "
+                  "the controls model (a wing without ailerons: straight flight only)");
   cmd->add_option("--elevator-deg", o->elevator,
                   "also the trim speed polar: the trim at each elevator deflection FROM:TO:STEP, "
                   "deg (negative: trailing edge up)")

@@ -788,6 +788,14 @@ void envelope_section(Page& page, const NoteReproduction& r) {
   const auto gamma0_of = [](const EnvelopeCase& c) {
     return c.trimmed && c.neutral.found ? c.neutral.dihedral / u::deg : NAN;
   };
+  // Eq. (1) for a level-flight case with the planform's exact kappa (eq. 24), as the glide's
+  // rule column: every rule of this section takes the note's kappa of the planform.
+  const auto level_rule = [](const PlanformEnvelope& p, const EnvelopeCase& c) {
+    return c.trimmed ? rule_gamma0(p.kappa_exact, c.rule.span, c.rule.fin_arm, c.rule.alpha_w,
+                                   c.rule.alpha_w0) /
+                           u::deg
+                     : NAN;
+  };
 
   // The table: per speed, each planform's wing angle of attack, C_L, elevator, Γ0 and rule.
   std::vector<std::string> columns = {"CAS, kt"};
@@ -820,7 +828,8 @@ void envelope_section(Page& page, const NoteReproduction& r) {
   Table lv{"envelope-level",
            "Level flight of " + ref.model + " (throttle and elevator unknowns) beside its glide",
            {"CAS, kt", "throttle", "elevator level, deg", "elevator glide, deg", "θ level, deg",
-            "θ glide, deg", "Γ0 level, deg", "Γ0 glide, deg", "Γ0 rule level, deg"},
+            "θ glide, deg", "Γ0 level, deg", "Γ0 glide, deg",
+            fmt::format("Γ0 rule level (κ = {:.3f}), deg", ref.kappa_exact)},
            {}};
   for (std::size_t i = 0; i < r.envelope_level.size(); ++i) {
     const EnvelopeCase& l = r.envelope_level[i];
@@ -830,7 +839,7 @@ void envelope_section(Page& page, const NoteReproduction& r) {
                        g.trimmed ? elevator_of(g.trim) / u::deg : NAN,
                        l.trimmed ? l.trim.flight.theta / u::deg : NAN,
                        g.trimmed ? g.trim.flight.theta / u::deg : NAN, gamma0_of(l), gamma0_of(g),
-                       l.trimmed ? l.rule.gamma0 / u::deg : NAN});
+                       level_rule(ref, l)});
   }
   page.table(lv, 4);
 
@@ -1080,17 +1089,19 @@ void envelope_section(Page& page, const NoteReproduction& r) {
     return std::isfinite(lo) ? fmt::format("from {:.0f} to {:.0f} kt", lo, hi)
                              : std::string("at none of these speeds");
   };
-  std::vector<double> glide, level_sim, path, rule_exact;
+  std::vector<double> glide, level_sim, path, rule_exact, rule_level;
   for (std::size_t i = 0; i < ref.cases.size(); ++i) {
     const EnvelopeCase& g = ref.cases[i];
     glide.push_back(gamma0_of(g));
     level_sim.push_back(i < r.envelope_level.size() ? gamma0_of(r.envelope_level[i]) : NAN);
     path.push_back(g.trimmed && g.turn.level.found ? g.turn.level.dihedral / u::deg : NAN);
     rule_exact.push_back(g.trimmed ? ref.gamma0_rule_exact[i] / u::deg : NAN);
+    rule_level.push_back(i < r.envelope_level.size() ? level_rule(ref, r.envelope_level[i]) : NAN);
   }
   const std::size_t first = 0, last = ref.cases.size() - 1;
-  const auto ratio = [&](const std::vector<double>& v, std::size_t i) {
-    return fmt::format("{:.2f}", v[i] / rule_exact[i]);
+  const auto ratio = [&](const std::vector<double>& v, std::size_t i,
+                         const std::vector<double>* rule = nullptr) {
+    return fmt::format("{:.2f}", v[i] / (rule ? *rule : rule_exact)[i]);
   };
   const auto at = [&](std::size_t i) {
     return fmt::format("{:.0f} kt", r.envelope_cas[i] / u::kt);
@@ -1127,8 +1138,8 @@ void envelope_section(Page& page, const NoteReproduction& r) {
                       "The planforms keep their order across the range: Γ0 relative to the "
                       "rectangular wing's {}, so the rule's dependence on the lift distribution "
                       "holds at every speed even where its level does not.",
-                      within(level_sim, rule_exact), ratio(level_sim, first), at(first),
-                      ratio(level_sim, last), at(last),
+                      within(level_sim, rule_level), ratio(level_sim, first, &rule_level),
+                      at(first), ratio(level_sim, last, &rule_level), at(last),
                       within(glide, rule_exact) == "at none of these speeds"
                           ? std::string("at none of these speeds")
                           : "only " + within(glide, rule_exact),

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <tuple>
 
 #include "airplane/error.hpp"
 #include "airplane/linearize.hpp"
@@ -36,37 +37,43 @@ NeutralDihedral dihedral_root(const std::function<double(double)>& g, double lo_
     ++n.evaluations;
     return g(x);
   };
-  // Bracket: the given range first, then wider in both directions.
+  // Bracket: the given range first, then wider in both directions. [lo, hi] is the range
+  // explored so far; each widening adds one step at one of its ends (the one where the
+  // eigenvalue is nearer zero, or the other where that end cannot trim), and tries the new
+  // segment, then the whole range. Each end moves outwards only, so that the search ends at
+  // +-60 deg even where the eigenvalue is jagged or the trims fail (near the stall).
   const double step = std::max(hi_deg - lo_deg, 1.0);
-  double a = lo_deg, b = hi_deg, fa = f(a), fb = f(b);
+  double lo = lo_deg, hi = hi_deg, flo = f(lo), fhi = f(hi);
+  double a = lo, b = hi, fa = flo, fb = fhi;
   const auto brackets = [](double x, double y) {
     return std::isfinite(x) && std::isfinite(y) && (x > 0) != (y > 0);
   };
   while (!brackets(fa, fb)) {
-    const bool can_lower = a - step >= -60.0, can_raise = b + step <= 60.0;
+    const bool can_lower = lo - step >= -60.0, can_raise = hi + step <= 60.0;
     if (!can_lower && !can_raise) {
       n.message = fmt::format(
           "the spiral eigenvalue does not change sign between {:.4g} and "
           "{:.4g} deg of dihedral",
-          a, b);
-      n.bracket_lo = a * deg;
-      n.bracket_hi = b * deg;
+          lo, hi);
+      n.bracket_lo = lo * deg;
+      n.bracket_hi = hi * deg;
       return n;
     }
-    // Widen towards the side where the eigenvalue is nearer zero.
-    const bool lower = can_lower && (!can_raise || (std::isfinite(fa) && std::isfinite(fb)
-                                                        ? std::abs(fa) < std::abs(fb)
-                                                        : !std::isfinite(fa)));
+    const bool lower = can_lower && (!can_raise || (std::isfinite(flo) && std::isfinite(fhi)
+                                                        ? std::abs(flo) < std::abs(fhi)
+                                                        : !std::isfinite(flo)));
     if (lower) {
-      b = a;
-      fb = fa;
-      a -= step;
-      fa = f(a);
+      const double inner = lo, f_inner = flo;
+      lo -= step;
+      flo = f(lo);
+      std::tie(a, fa, b, fb) = brackets(flo, f_inner) ? std::tuple(lo, flo, inner, f_inner)
+                                                      : std::tuple(lo, flo, hi, fhi);
     } else {
-      a = b;
-      fa = fb;
-      b += step;
-      fb = f(b);
+      const double inner = hi, f_inner = fhi;
+      hi += step;
+      fhi = f(hi);
+      std::tie(a, fa, b, fb) = brackets(f_inner, fhi) ? std::tuple(inner, f_inner, hi, fhi)
+                                                      : std::tuple(lo, flo, hi, fhi);
     }
   }
   n.bracket_lo = a * deg;

@@ -331,6 +331,22 @@ def test_envelope_returns_numpy_arrays_like_the_cli():
     assert np.allclose(spiral.real, [next(x["real_per_s"] for x in c["modes"]
                                           if x["name"] == "spiral") for c in cli], rtol=1e-9)
 
+    assert e["neutral_dihedral_note"] == ["", "", ""]
+
+
+def test_trim_speed_polar_returns_numpy_arrays_like_the_cli():
+    m = airplane.load("cessna150-controls")
+    p = m.trim_speed_polar(elevator_deg=(-6, 0, 2))
+    cli = cli_json("envelope", "cessna150-controls", "--cas-kt", "80", "--elevator-deg",
+                   "-6:0:2")["polar"]
+    assert list(p["elevator_deg"]) == [-6, -4, -2, 0]
+    assert p["trimmed"].dtype == bool and p["trimmed"].all() and p["within_limits"].all()
+    for key in ["cas_kt", "alpha_deg", "cl", "gamma_deg"]:
+        assert np.allclose(p[key], [c[key] for c in cli], rtol=1e-9), key
+    assert np.all(np.diff(p["cas_kt"]) > 0)  # the elevator trailing edge up: slower
+    # At zero elevator the trim is the controls-zero glide, the note's 83 kt.
+    assert p["cas_kt"][-1] == pytest.approx(m.trim().cas_kt, rel=1e-6)
+
 
 BARE = """
 [model]

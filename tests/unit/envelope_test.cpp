@@ -36,6 +36,27 @@ double spiral_here(const AirframeSpec& spec, double dihedral, double cas) {
   return spiral_eigenvalue(find_modes(af, linearize(af, s.flight.state, env)));
 }
 
+// Near the stall the spiral eigenvalue is jagged in dihedral and the trims fail at large
+// dihedrals: the bracket search ends, each end of its range moved outwards only, within
+// +-60 deg (it once stepped down and up again for ever at 48 to 50 kt).
+TEST(Envelope, NearTheStallTheNeutralDihedralSearchEnds) {
+  const AirframeSpec spec = bundled("cessna150-controls");
+  for (double cas : {48.0 * kt, 50.0 * kt}) {
+    const EnvelopeCase c = only_case(spec, cas);
+    ASSERT_TRUE(c.trimmed) << c.message;
+    // [0, 8] deg widened by 8 deg at a time to +-60: at most 2 + 7 + 6 trials, plus Brent's.
+    if (c.neutral.found) {
+      EXPECT_LT(std::abs(spiral_here(spec, c.neutral.dihedral, cas)), 1e-6);
+    } else {
+      EXPECT_LE(c.neutral.evaluations, 15);
+      EXPECT_NE(c.neutral.message.find("does not change sign"), std::string::npos)
+          << c.neutral.message;
+      EXPECT_LE(c.neutral.bracket_lo, -50.0 * deg);
+      EXPECT_GE(c.neutral.bracket_hi, 50.0 * deg);
+    }
+  }
+}
+
 TEST(Envelope, Gamma0AtEverySpeedWithTheRuleBeside) {
   EnvelopeOptions o;
   o.cas = {60 * kt, 83 * kt, 110 * kt};
