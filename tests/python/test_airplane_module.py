@@ -187,7 +187,7 @@ def test_simulate_stopped_at_the_ground_keeps_the_history_and_warns(model):
 
 
 @pytest.mark.parametrize("work", [
-    lambda m: m.simulate(dt=0.0005, duration=100, every=100000),
+    lambda m: m.simulate(dt=0.0001, duration=100, every=1000000),
     lambda m: m.sweep((0, 8, 0.25), threads=1),
 ], ids=["simulate", "sweep"])
 def test_long_work_releases_the_gil(model, work):
