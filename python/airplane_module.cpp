@@ -230,6 +230,7 @@ struct TargetArgs {
   bool level = false;
   std::optional<double> turn_bank_deg, turn_rate_deg_s;
   bool ignore_limits = false;
+  std::map<std::string, double> controls_deg;  // held controls, name -> deg
 };
 
 std::optional<TrimTarget> target_of(const TargetArgs& a, double altitude) {
@@ -240,10 +241,12 @@ std::optional<TrimTarget> target_of(const TargetArgs& a, double altitude) {
     throw InputError({"turn_bank_deg"},
                      "expected one of turn_bank_deg and turn_rate_deg_s, found both");
   if (speeds == 0) {
-    if (a.level || a.turn_bank_deg || a.turn_rate_deg_s || a.ignore_limits)
-      throw InputError({a.level           ? "level"
-                        : a.ignore_limits ? "ignore_limits"
-                                          : "turn"},
+    if (a.level || a.turn_bank_deg || a.turn_rate_deg_s || a.ignore_limits ||
+        !a.controls_deg.empty())
+      throw InputError({a.level                   ? "level"
+                        : a.ignore_limits         ? "ignore_limits"
+                        : !a.controls_deg.empty() ? "controls_deg"
+                                                  : "turn"},
                        "expected it with the trim's speed, cas_kt, alpha_deg or cl, found none");
     return std::nullopt;
   }
@@ -274,6 +277,7 @@ std::optional<TrimTarget> target_of(const TargetArgs& a, double altitude) {
         check_range(*a.turn_rate_deg_s, -180.0, 180.0, "turn_rate_deg_s", "deg/s") * u::deg;
   }
   t.enforce_limits = !a.ignore_limits;
+  for (const auto& [name, value] : a.controls_deg) t.held.emplace_back(name, value * u::deg);
   return t;
 }
 
@@ -759,18 +763,22 @@ constexpr const char* target_keywords_doc =
     "    A steady coordinated turn by its rate, deg/s, positive to the right.\n"
     "ignore_limits : bool\n"
     "    Return a trim beyond the controls' travel (within_limits False) instead of\n"
-    "    raising.\n\n";
+    "    raising.\n"
+    "controls_deg : dict of str to float or None\n"
+    "    Controls held at these deflections, deg, instead of zero (`--control NAME=DEG`),\n"
+    "    e.g. {'flap': 20}: any control the trim does not solve for.\n\n";
 
 // A Model method taking the trim's target first, as a function of the method's own
-// parameters followed by the seven keywords.
+// parameters followed by the eight keywords.
 template <typename R, typename... Own>
 auto with_target_keywords(R (Model::*method)(const TargetArgs&, Own...) const) {
   return [method](const Model& self, Own... own, std::optional<double> cas_kt,
                   std::optional<double> alpha_deg, std::optional<double> cl, bool level,
                   std::optional<double> turn_bank_deg, std::optional<double> turn_rate_deg_s,
-                  bool ignore_limits) {
+                  bool ignore_limits, std::optional<std::map<std::string, double>> controls_deg) {
     return (self.*method)(
-        TargetArgs{cas_kt, alpha_deg, cl, level, turn_bank_deg, turn_rate_deg_s, ignore_limits},
+        TargetArgs{cas_kt, alpha_deg, cl, level, turn_bank_deg, turn_rate_deg_s, ignore_limits,
+                   controls_deg.value_or(std::map<std::string, double>{})},
         std::forward<Own>(own)...);
   };
 }
@@ -785,7 +793,7 @@ void def_with_target(py::class_<Model>& cls, const char* name, Method method,
           py::arg("cas_kt") = py::none(), py::arg("alpha_deg") = py::none(),
           py::arg("cl") = py::none(), py::arg("level") = false,
           py::arg("turn_bank_deg") = py::none(), py::arg("turn_rate_deg_s") = py::none(),
-          py::arg("ignore_limits") = false, doc.c_str());
+          py::arg("ignore_limits") = false, py::arg("controls_deg") = py::none(), doc.c_str());
 }
 
 }  // namespace

@@ -260,9 +260,10 @@ struct Problem {
   std::optional<double> cl_target;
   std::vector<int> unknowns;  // into Params
   std::vector<int> rows;      // into the residual (0 ... 6)
+  Controls held;              // the held controls' deflections (TrimTarget::held)
 
   Controls controls(const Params& p) const {
-    Controls c;
+    Controls c = held;
     if (elevator >= 0) c[elevator] = p[p_elevator];
     if (aileron >= 0) c[aileron] = p[p_aileron];
     if (rudder >= 0) c[rudder] = p[p_rudder];
@@ -455,6 +456,7 @@ std::string describe(const TrimTarget& t) {
       break;
   }
   s += t.level ? ", level" : ", gliding";
+  for (const auto& [name, value] : t.held) s += fmt::format(", {} {:.4g} deg", name, value / deg);
   if (t.turn == TrimTarget::Turn::bank) s += fmt::format(", banked {:.4g} deg", t.turn_value / deg);
   if (t.turn == TrimTarget::Turn::rate)
     s += fmt::format(", turning at {:.4g} deg/s", t.turn_value / deg);
@@ -494,7 +496,7 @@ SteadyTrim trim(const Airframe& af, const TrimTarget& target, const Environment&
         fmt::format("trim target: turn rate: expected a finite rate, found {}", target.turn_value));
 
   // The controls the trim needs, by name.
-  Problem pr{af, environment, target.altitude, 0.0, 0.0, -1, -1, -1, std::nullopt, {}, {}};
+  Problem pr{af, environment, target.altitude, 0.0, 0.0, -1, -1, -1, std::nullopt, {}, {}, {}};
   pr.elevator = control_named(af, "elevator");
   if (turning) {
     pr.aileron = control_named(af, "aileron");
@@ -512,6 +514,27 @@ SteadyTrim trim(const Airframe& af, const TrimTarget& target, const Environment&
         "found the controls: {}",
         describe(target), af.name, missing.size() > 1 ? "s" : "", m,
         turning ? "elevator, aileron and rudder" : "the elevator", controls_list(af)));
+  }
+  // The held controls, by name: any control the trim does not solve for.
+  std::vector<bool> is_held(af.controls.size(), false);
+  for (const auto& [name, value] : target.held) {
+    const int k = control_named(af, name);
+    if (k < 0)
+      throw InputError(fmt::format(
+          "cannot trim {}: model '{}': expected a control to hold, one of: {}; found '{}'",
+          describe(target), af.name, controls_list(af), name));
+    if (k == pr.elevator || k == pr.aileron || k == pr.rudder)
+      throw InputError(fmt::format(
+          "cannot trim {}: the {} is solved for by the trim, it cannot be held (hold other "
+          "controls, e.g. a flap)",
+          describe(target), name));
+    if (is_held[static_cast<std::size_t>(k)])
+      throw InputError(fmt::format("cannot trim {}: the {} is held twice", describe(target), name));
+    if (!std::isfinite(value))
+      throw InputError(fmt::format("cannot trim {}: the {}: expected a finite deflection, found {}",
+                                   describe(target), name, value));
+    is_held[static_cast<std::size_t>(k)] = true;
+    pr.held[k] = value;
   }
   const bool propulsion = has_propulsion(af);
   if (target.level && !propulsion)
@@ -627,8 +650,9 @@ SteadyTrim trim(const Airframe& af, const TrimTarget& target, const Environment&
   if (!turning && lateral > trim_tolerance)
     throw RuntimeFailure(fmt::format(
         "no straight trim at {}: the airframe is not symmetric: with the aileron and rudder at "
-        "zero the lateral equations leave a residual {:.3g} (a straight trim solves the "
-        "longitudinal ones only)",
+        "zero (and the held controls as given) the lateral equations leave a residual {:.3g} (a "
+        "straight trim solves the longitudinal ones only; hold only symmetric controls, or trim "
+        "in a turn)",
         describe(target), lateral));
   if (!(worst <= trim_tolerance) && target.level) {
     // Level flight failed: the same flight at full throttle with the flight path free says
@@ -650,19 +674,21 @@ SteadyTrim trim(const Airframe& af, const TrimTarget& target, const Environment&
     for (int k : pr.unknowns)
       unk += fmt::format("{}{} {:.6g}", unk.empty() ? "" : ", ",
                          param_names[static_cast<std::size_t>(k)], p[static_cast<std::size_t>(k)]);
-    throw RuntimeFailure(fmt::format(
-        "no trim at {}: Newton's method did not converge (residual {:.3g} after {} iterations, "
-        "tolerance {:.0e}; last unknowns: {}){}{}",
-        describe(target), worst, out.iterations, trim_tolerance, unk,
-        !curve.alpha.empty() && p[p_alpha] > curve.alpha_at_max() - 0.5 * deg
-            ? fmt::format("; stall: the angle of attack reached the lift curve's peak at {:.2f} "
-                          "deg (C_L max {:.4g} with the controls at zero)",
-                          curve.alpha_at_max() / deg, curve.cl_max())
-            : "",
-        pr.elevator >= 0 &&
-                !af.control_limits[static_cast<std::size_t>(pr.elevator)].within(p[p_elevator])
-            ? fmt::format("; the elevator went to {:.2f} deg, beyond its stop", p[p_elevator] / deg)
-            : ""));
+    // The likely causes first (stall, the elevator past its stop), then the solver's account.
+    std::string causes;
+    if (!curve.alpha.empty() && p[p_alpha] > curve.alpha_at_max() - 0.5 * deg)
+      causes += fmt::format(
+          "stall: the angle of attack reached the lift curve's peak at {:.2f} deg (C_L max "
+          "{:.4g} with the controls at zero); ",
+          curve.alpha_at_max() / deg, curve.cl_max());
+    if (pr.elevator >= 0 &&
+        !af.control_limits[static_cast<std::size_t>(pr.elevator)].within(p[p_elevator]))
+      causes +=
+          fmt::format("the elevator went to {:.2f} deg, beyond its stop; ", p[p_elevator] / deg);
+    throw RuntimeFailure(
+        fmt::format("no trim at {}: {}Newton's method did not converge (residual {:.3g} after {} "
+                    "iterations, tolerance {:.0e}; last unknowns: {})",
+                    describe(target), causes, worst, out.iterations, trim_tolerance, unk));
   }
   if (!(p[p_speed] > 0.0))
     throw RuntimeFailure(fmt::format("no trim at {}: the airspeed would be {:.4g} m/s",

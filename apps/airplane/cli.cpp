@@ -145,6 +145,11 @@ void add_trim_options(CLI::App* cmd, TrimOptions& o) {
   cmd->add_flag("--ignore-limits", o.ignore_limits,
                 "report a trim that needs a control beyond its limits (within_limits false) "
                 "instead of failing");
+  cmd->add_option("--control", o.held,
+                  "NAME=DEG: hold a control the trim does not solve for at this deflection, "
+                  "deg (repeatable), e.g. flap=20")
+      ->allow_extra_args(false)
+      ->type_name("NAME=DEG");
 }
 
 std::optional<TrimTarget> trim_target(const TrimOptions& o, double altitude_ft) {
@@ -154,6 +159,7 @@ std::optional<TrimTarget> trim_target(const TrimOptions& o, double altitude_ft) 
                         : o.bank_deg      ? "--turn-bank-deg"
                         : o.rate_deg_s    ? "--turn-rate-deg-s"
                         : o.ignore_limits ? "--ignore-limits"
+                        : !o.held.empty() ? "--control"
                                           : nullptr;
     if (extra)
       throw InputError(fmt::format(
@@ -182,6 +188,16 @@ std::optional<TrimTarget> trim_target(const TrimOptions& o, double altitude_ft) 
     t.turn_value = *o.rate_deg_s * units::deg;
   }
   t.enforce_limits = !o.ignore_limits;
+  for (const std::string& h : o.held) {
+    const std::size_t eq = h.find('=');
+    const auto deg = eq == std::string::npos ? std::nullopt : parse_number(h.substr(eq + 1));
+    if (eq == 0 || !deg || !std::isfinite(*deg))
+      throw InputError(
+          fmt::format("--control: expected NAME=DEG (a control and its deflection in degrees, "
+                      "e.g. flap=20), found '{}'",
+                      h));
+    t.held.emplace_back(h.substr(0, eq), *deg * units::deg);
+  }
   return t;
 }
 

@@ -49,6 +49,7 @@ struct TrimOptions {
   std::optional<double> cas_kt, alpha_deg, cl, bank_deg, rate_deg_s;
   bool level = false;
   bool ignore_limits = false;
+  std::vector<std::string> held;  ///< --control NAME=DEG, repeatable
 };
 /// Adds the general trim's options to a subcommand.
 void add_trim_options(CLI::App* cmd, TrimOptions& o);

@@ -57,7 +57,7 @@ int run_general(const Options& o, const LoadedModel& m, const TrimTarget& target
   fmt::print("  controls\n");
   for (const TrimControl& c : s.control_values)
     fmt::print("    {:<14} {:8.3f} deg  {}{}\n", c.name, c.value / u::deg, limits_text(c),
-               c.unknown ? "" : "  (held at zero)");
+               c.unknown ? "" : "  (held)");
   fmt::print("  unknowns         ");
   for (const auto& [name, value] : s.unknowns) fmt::print(" {}={:.6g}", name, value);
   fmt::print("\n  residuals        ");

@@ -89,6 +89,11 @@ struct TrimTarget {
   /// (-90, 90) deg, positive right wing down (a turn to the right). Turn::rate: the rate of
   /// turn about the earth vertical, rad/s, positive to the right (heading increasing).
   double turn_value = 0.0;
+  /// Controls held at a deflection (name, rad) instead of zero, e.g. a flap setting. Each
+  /// must name a control of the airframe the trim does not solve for (not the elevator; in a
+  /// turn not the aileron or rudder either); in straight flight a held control must leave the
+  /// airframe symmetric (a straight trim solves the longitudinal equations only).
+  std::vector<std::pair<std::string, double>> held;
   /// When true (the default), a trim that needs a control beyond its limits (or a throttle
   /// outside 0 ... 1) throws RuntimeFailure saying which and what it needed; when false, it
   /// is returned with within_limits false.
@@ -101,7 +106,7 @@ struct TrimControl {
   int index = -1;                  ///< into Airframe::controls
   double value = 0.0;              ///< rad
   std::optional<double> min, max;  ///< rad, when declared (Airframe::control_limits)
-  bool unknown = false;            ///< solved for by the trim (else held at zero)
+  bool unknown = false;            ///< solved for by the trim (else held: TrimTarget::held, or 0)
   bool within_limits = true;
 };
 

@@ -166,3 +166,38 @@ def test_simulate_trim_options_need_a_speed_and_no_initial_state(tmp_path):
     p = run("simulate", CONTROLS, "--cas-kt", 60, "--initial", initial, check=False)
     assert p.returncode == 2
     assert "--initial: expected either a start state or a trim to start from" in p.stderr
+
+
+FLAPS = str(MODELS.parent / "tests" / "data" / "avl-models" / "flaps-ailerons.avl")
+
+
+def test_a_held_flap_trims_lower_and_flies_held():
+    clean = run_json("trim", FLAPS, "--cas-kt", 60)
+    flapped = run_json("trim", FLAPS, "--cas-kt", 60, "--control", "flap=20")
+    assert flapped["controls_deg"]["flap"] == 20.0 and clean["controls_deg"]["flap"] == 0.0
+    assert flapped["alpha_deg"] < clean["alpha_deg"] - 1.0
+    assert flapped["residual"] < 1e-10
+    text = run("trim", FLAPS, "--cas-kt", 60, "--control", "flap=20").stdout
+    flap_line = next(line for line in text.splitlines() if line.strip().startswith("flap "))
+    assert "20.000 deg" in flap_line and flap_line.endswith("(held)")
+    # modes and simulate take it too: the flight holds the flap, the linearisation is about it.
+    m = run_json("modes", FLAPS, "--cas-kt", 60, "--control", "flap=20")
+    assert m["trim"]["controls_deg"] == flapped["controls_deg"]
+    rows = read_csv(run("simulate", FLAPS, "--cas-kt", 60, "--control", "flap=20",
+                        "--sideslip-deg", 0, "--duration", 1, "--integrator", "rk4").stdout)
+    assert all(r["delta_flap_deg"] == 20.0 for r in rows)
+    assert rows[-1]["alpha_deg"] == pytest.approx(flapped["alpha_deg"], abs=1e-6)
+
+
+@pytest.mark.parametrize("args, message", [
+    (["--control", "flap=20"], "--control: expected it with the trim's speed"),
+    (["--cas-kt", 60, "--control", "flap"], "--control: expected NAME=DEG (a control and its "
+     "deflection in degrees, e.g. flap=20), found 'flap'"),
+    (["--cas-kt", 60, "--control", "flap=down"], "found 'flap=down'"),
+    (["--cas-kt", 60, "--control", "slat=5"], "expected a control to hold, one of: flap, "
+     "aileron, elevator, rudder; found 'slat'"),
+    (["--cas-kt", 60, "--control", "elevator=5"], "the elevator is solved for by the trim"),
+])
+def test_held_controls_that_cannot_be_held_say_why(args, message):
+    p = run("trim", FLAPS, *args, check=False)
+    assert p.returncode == 2 and message in p.stderr, p.stderr

@@ -507,6 +507,23 @@ def test_simulate_from_the_general_trim_equals_the_cli():
         m.simulate(level=True)
 
 
+def test_held_controls_as_on_the_command_line():
+    flaps = ROOT / "tests" / "data" / "avl-models" / "flaps-ailerons.avl"
+    m = airplane.load(str(flaps))
+    t = m.trim(cas_kt=60, controls_deg={"flap": 20})
+    cli = cli_json("trim", flaps, "--cas-kt", "60", "--control", "flap=20")
+    assert t.controls_deg.keys() == cli["controls_deg"].keys() and t.controls_deg["flap"] == 20.0
+    for name, value in cli["controls_deg"].items():
+        assert t.controls_deg[name] == pytest.approx(value, rel=1e-9, abs=1e-12), name
+    assert t.alpha_deg == pytest.approx(cli["alpha_deg"], rel=1e-12)
+    h = m.simulate(cas_kt=60, controls_deg={"flap": 20}, sideslip_deg=0, duration=0.1)
+    assert np.all(h["delta_flap_deg"] == 20.0)
+    with pytest.raises(airplane.InputError, match="controls_deg: expected it with the trim"):
+        m.trim(controls_deg={"flap": 20})
+    with pytest.raises(airplane.InputError, match="found 'slat'"):
+        m.trim(cas_kt=60, controls_deg={"slat": 5})
+
+
 def test_linearize_gives_a_and_b_as_arrays():
     m = airplane.load("cessna150-controls")
     lin = m.linearize(cl=0.6, altitude_ft=0)

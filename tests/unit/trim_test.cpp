@@ -3,8 +3,10 @@
 #include <gmock/gmock.h>
 
 #include <cmath>
+#include <filesystem>
 #include <limits>
 
+#include "airplane/io/avl_model.hpp"
 #include "support/test_support.hpp"
 
 namespace airplane::test {
@@ -476,6 +478,48 @@ name = "elevator"
 )";
   EXPECT_THAT(input_error_of([&] { inline_model(text); }),
               HasSubstr("expected min_deg <= max_deg, found 10 > -10"));
+}
+
+// A control the trim does not solve for can be held: a flap lowered 20 deg trims the same
+// speed at a smaller angle of attack (more camber), the flap's value is the one held and the
+// flight is an equilibrium with it.
+TEST(GeneralTrim, AHeldFlapTrimsTheSameSpeedAtALowerAngleOfAttack) {
+  const Airframe af = compile(read_avl_model(std::filesystem::path(AIRPLANE_TEST_DATA_DIR) /
+                                             "avl-models" / "flaps-ailerons.avl")
+                                  .spec);
+  const SteadyTrim clean = trim(af, glide_at_kt(60.0));
+  TrimTarget t = glide_at_kt(60.0);
+  t.held = {{"flap", 20.0 * units::deg}};
+  const SteadyTrim flapped = trim(af, t);
+  expect_steady(af, flapped, "flap 20 deg");
+  EXPECT_EQ(control_deg(flapped, "flap"), 20.0);
+  for (const TrimControl& c : flapped.control_values)
+    EXPECT_EQ(c.unknown, c.name == "elevator") << c.name;
+  EXPECT_EQ(control_deg(clean, "flap"), 0.0);
+  EXPECT_LT(flapped.flight.alpha, clean.flight.alpha - 1.0 * units::deg);
+  EXPECT_TRUE(near(flapped.flight.cas, clean.flight.cas, 1e-12));
+  // In a turn too; the aileron and rudder stay unknowns.
+  TrimTarget turn = t;
+  turn.turn = TrimTarget::Turn::bank;
+  turn.turn_value = 20.0 * units::deg;
+  expect_steady(af, trim(af, turn), "flap 20 deg, 20 deg bank");
+
+  // What cannot be held says why.
+  TrimTarget bad = glide_at_kt(60.0);
+  bad.held = {{"flapp", 0.1}};
+  EXPECT_THAT(input_error_of([&] { trim(af, bad); }),
+              HasSubstr("expected a control to hold, one of: flap, aileron, elevator, rudder; "
+                        "found 'flapp'"));
+  bad.held = {{"elevator", 0.1}};
+  EXPECT_THAT(input_error_of([&] { trim(af, bad); }),
+              HasSubstr("the elevator is solved for by the trim, it cannot be held"));
+  turn.held = {{"rudder", 0.1}};
+  EXPECT_THAT(input_error_of([&] { trim(af, turn); }), HasSubstr("the rudder is solved for"));
+  bad.held = {{"flap", 0.1}, {"flap", 0.2}};
+  EXPECT_THAT(input_error_of([&] { trim(af, bad); }), HasSubstr("the flap is held twice"));
+  // Straight flight with an aileron held is not symmetric.
+  bad.held = {{"aileron", 2.0 * units::deg}};
+  EXPECT_THAT(failure_of(af, bad), HasSubstr("the airframe is not symmetric"));
 }
 
 }  // namespace airplane::test
