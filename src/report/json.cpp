@@ -328,6 +328,7 @@ Json to_json(const EnvelopeCase& c) {
   if (c.trim.has_propulsion) j["throttle"] = c.trimmed ? c.trim.throttle : nan;
   j["gamma_deg"] = c.trimmed ? f.gamma / u::deg : nan;
   j["neutral_dihedral_deg"] = c.trimmed && c.neutral.found ? c.neutral.dihedral / u::deg : nan;
+  if (c.trimmed && !c.neutral.found) j["neutral_dihedral_note"] = c.neutral.message;
   if (c.trimmed && !c.neutral.found) j["neutral_message"] = c.neutral.message;
   const auto root = [&](const NeutralDihedral& n) {
     return c.trimmed && n.found ? n.dihedral / u::deg : nan;

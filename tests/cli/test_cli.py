@@ -454,6 +454,18 @@ def test_envelope_json_keys_and_the_table():
     assert e["cases"][0]["rule_gamma0_deg"] > e["cases"][2]["rule_gamma0_deg"]
     assert [p["elevator_deg"] for p in e["polar"]] == [-4, 0]
     assert e["polar"][0]["cas_kt"] < e["polar"][1]["cas_kt"]
+    # Near the stall the neutral dihedral search ends and says why (it once looped for ever).
+    slow = run_json("envelope", "--cas-kt", "48")["cases"][0]
+    assert slow["trimmed"] and slow["neutral_dihedral_deg"] is None  # NaN: null in JSON
+    assert "does not change sign between -56 and 56 deg" in slow["neutral_dihedral_note"]
+    at85 = run_json("envelope", "--cas-kt", "85")["cases"][0]
+    assert "neutral_dihedral_note" not in at85
+    assert "48.0 kt, no Gamma0 sim: the spiral eigenvalue does not change sign" in \
+        run("envelope", "--cas-kt", "48").stdout
+    # The planform models' wings on the controls model (Section IV across the speed range).
+    ell = run_json("envelope", "--cas-kt", "85", "--wing-of", "cessna150-elliptic")
+    assert ell["model"] == "cessna150-controls-elliptic"
+    assert ell["cases"][0]["neutral_dihedral_deg"] < at85["neutral_dihedral_deg"]
     level = run_json("envelope", "--cas-kt", "90", "--level")["cases"][0]
     assert 0 < level["throttle"] < 1 and level["gamma_deg"] == pytest.approx(0, abs=1e-6)
     text = run("envelope", "--cas-kt", "80").stdout
