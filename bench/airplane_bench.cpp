@@ -271,6 +271,34 @@ void BM_Trim(benchmark::State& st) {
 }
 BENCHMARK(BM_Trim)->Unit(benchmark::kMicrosecond);
 
+// The general trim of cessna150-controls (docs/equations.md, "General trim"): arg 0 the glide
+// at 60 kt (alpha, elevator, gamma), 1 level flight (throttle for gamma), 2 a 30 deg banked
+// glide (all six equations: aileron, rudder and the turn rate too).
+void BM_GeneralTrim(benchmark::State& st) {
+  static const Airframe af = compile(read_model(resolve_model("cessna150-controls")));
+  TrimTarget t;
+  t.value = 60.0 * units::kt;
+  t.altitude = 5000.0 * units::ft;
+  t.level = st.range(0) == 1;
+  if (st.range(0) == 2) {
+    t.turn = TrimTarget::Turn::bank;
+    t.turn_value = 30.0 * units::deg;
+  }
+  for (auto _ : st) benchmark::DoNotOptimize(trim(af, t));
+}
+BENCHMARK(BM_GeneralTrim)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
+
+// `airplane envelope` at six speeds (60 ... 110 kt) on one thread: per speed the trim, its
+// modes, the neutral dihedral search (each trial re-trimmed) and the steady-turn roots.
+void BM_Envelope6(benchmark::State& st) {
+  const AirframeSpec spec = read_model(resolve_model("cessna150-controls"));
+  EnvelopeOptions o;
+  for (double kt = 60.0; kt <= 110.0; kt += 10.0) o.cas.push_back(kt * units::kt);
+  o.threads = 1;
+  for (auto _ : st) benchmark::DoNotOptimize(envelope(spec, o));
+}
+BENCHMARK(BM_Envelope6)->Unit(benchmark::kMillisecond);
+
 // The machine's own ceiling for the sweep's speed-up: the same fixed amount of independent
 // arithmetic per thread (nothing shared, no memory traffic) on 1 and 2 threads. With two
 // full cores the time stays the same on 2 threads; where it doubles, the cores are not
