@@ -576,7 +576,8 @@ class Model {
   }
 
   // The envelope study (study/envelope.hpp) as NumPy arrays, one entry per speed.
-  py::dict envelope(const py::object& cas_kt, bool level, double altitude_ft, int threads) const {
+  py::dict envelope(const py::object& cas_kt, bool level, double altitude_ft, int threads,
+                    const std::optional<std::map<std::string, double>>& controls_deg) const {
     if (threads < 0)
       throw InputError({"threads"},
                        fmt::format("expected 0 (all cores) or more, found {}", threads));
@@ -589,6 +590,8 @@ class Model {
     o.altitude = altitude_m(altitude_ft);
     o.level = level;
     o.threads = threads;
+    if (controls_deg)
+      for (const auto& [name, value] : *controls_deg) o.held.emplace_back(name, value * u::deg);
     std::vector<EnvelopeCase> cases;
     {
       py::gil_scoped_release unlocked;
@@ -1056,7 +1059,7 @@ void define_module(py::module_& m) {
            "    neutral_dihedral_note saying why).")
       .def("envelope", &Model::envelope, py::arg("cas_kt") = py::make_tuple(60.0, 110.0, 10.0),
            py::arg("level") = false, py::arg("altitude_ft") = default_altitude_ft,
-           py::arg("threads") = 0,
+           py::arg("threads") = 0, py::arg("controls_deg") = py::none(),
            "The envelope, like `airplane envelope --json`: at each calibrated airspeed the\n"
            "trim (the elevator, and with level=True the throttle, as unknowns), its modes and\n"
            "the neutral dihedral at that speed beside the rule of thumb.\n\n"
@@ -1068,7 +1071,10 @@ void define_module(py::module_& m) {
            "    Level flight (the model needs propulsion); else the power-off glide.\n"
            "altitude_ft : float\n"
            "threads : int\n"
-           "    0: all cores.\n\n"
+           "    0: all cores.\n"
+           "controls_deg : dict of str to float or None\n"
+           "    Controls held at these deflections, deg, at every speed (`--control`),\n"
+           "    e.g. {'flap': 20}.\n\n"
            "Returns\n"
            "-------\n"
            "dict\n"

@@ -145,11 +145,30 @@ void add_trim_options(CLI::App* cmd, TrimOptions& o) {
   cmd->add_flag("--ignore-limits", o.ignore_limits,
                 "report a trim that needs a control beyond its limits (within_limits false) "
                 "instead of failing");
-  cmd->add_option("--control", o.held,
+  add_held_option(cmd, o.held);
+}
+
+void add_held_option(CLI::App* cmd, std::vector<std::string>& held) {
+  cmd->add_option("--control", held,
                   "NAME=DEG: hold a control the trim does not solve for at this deflection, "
                   "deg (repeatable), e.g. flap=20")
       ->allow_extra_args(false)
       ->type_name("NAME=DEG");
+}
+
+std::vector<std::pair<std::string, double>> held_controls(const std::vector<std::string>& held) {
+  std::vector<std::pair<std::string, double>> out;
+  for (const std::string& h : held) {
+    const std::size_t eq = h.find('=');
+    const auto deg = eq == std::string::npos ? std::nullopt : parse_number(h.substr(eq + 1));
+    if (eq == 0 || !deg || !std::isfinite(*deg))
+      throw InputError(
+          fmt::format("--control: expected NAME=DEG (a control and its deflection in degrees, "
+                      "e.g. flap=20), found '{}'",
+                      h));
+    out.emplace_back(h.substr(0, eq), *deg * units::deg);
+  }
+  return out;
 }
 
 std::optional<TrimTarget> trim_target(const TrimOptions& o, double altitude_ft) {
@@ -188,16 +207,7 @@ std::optional<TrimTarget> trim_target(const TrimOptions& o, double altitude_ft) 
     t.turn_value = *o.rate_deg_s * units::deg;
   }
   t.enforce_limits = !o.ignore_limits;
-  for (const std::string& h : o.held) {
-    const std::size_t eq = h.find('=');
-    const auto deg = eq == std::string::npos ? std::nullopt : parse_number(h.substr(eq + 1));
-    if (eq == 0 || !deg || !std::isfinite(*deg))
-      throw InputError(
-          fmt::format("--control: expected NAME=DEG (a control and its deflection in degrees, "
-                      "e.g. flap=20), found '{}'",
-                      h));
-    t.held.emplace_back(h.substr(0, eq), *deg * units::deg);
-  }
+  t.held = held_controls(o.held);
   return t;
 }
 

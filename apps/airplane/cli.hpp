@@ -51,6 +51,10 @@ struct TrimOptions {
   bool ignore_limits = false;
   std::vector<std::string> held;  ///< --control NAME=DEG, repeatable
 };
+/// Adds --control NAME=DEG (repeatable): a control held at a deflection by the trim.
+void add_held_option(CLI::App* cmd, std::vector<std::string>& held);
+/// The --control values as (name, rad). Throws InputError for a malformed one.
+std::vector<std::pair<std::string, double>> held_controls(const std::vector<std::string>& held);
 /// Adds the general trim's options to a subcommand.
 void add_trim_options(CLI::App* cmd, TrimOptions& o);
 /// The general trim's target of the options at `altitude_ft`; nullopt when none is given (the

@@ -19,6 +19,7 @@ struct Options {
   std::string cas = "60:110:10";  // kt
   std::string elevator;           // deg, FROM:TO:STEP (empty: no polar)
   std::string wing_of;            // a model whose wing replaces the model's (empty: its own)
+  std::vector<std::string> held;  // --control NAME=DEG
   double altitude_ft = default_altitude_ft;
   bool level = false;
   int threads = 0;
@@ -43,6 +44,7 @@ int run(const Options& o) {
   e.altitude = o.altitude_ft * u::ft;
   e.level = o.level;
   e.threads = o.threads;
+  e.held = held_controls(o.held);
   const std::vector<EnvelopeCase> cases = envelope(m.spec, e);
   std::vector<TrimSpeedPoint> polar;
   if (!o.elevator.empty()) {
@@ -134,6 +136,7 @@ void add_envelope(CLI::App& app, Registry& r) {
   cmd->add_flag("--level", o->level,
                 "level flight, the throttle an unknown (the model needs propulsion); default: "
                 "the power-off glide");
+  add_held_option(cmd, o->held);
   cmd->add_option("--wing-of", o->wing_of,
                   "fly the model with the wing of this model (file or bundled name) in place of "
                   "its own, e.g. cessna150-elliptic: the planforms of the note's Section IV on "

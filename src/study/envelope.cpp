@@ -45,7 +45,8 @@ std::vector<EnvelopeCase> envelope(const AirframeSpec& spec, const EnvelopeOptio
   study_detail::parallel_for(out.size(), o.threads, [&](std::size_t i) {
     EnvelopeCase& c = out[i];
     c.cas = o.cas[i];
-    const TrimTarget target = straight(TrimTarget::Speed::cas, c.cas, o.altitude, o.level);
+    TrimTarget target = straight(TrimTarget::Speed::cas, c.cas, o.altitude, o.level);
+    target.held = o.held;
     // No trim at this speed is a result (stall, a stop, not enough power), not a failure.
     try {
       c.trim = trim(af, target);

@@ -201,3 +201,14 @@ def test_a_held_flap_trims_lower_and_flies_held():
 def test_held_controls_that_cannot_be_held_say_why(args, message):
     p = run("trim", FLAPS, *args, check=False)
     assert p.returncode == 2 and message in p.stderr, p.stderr
+
+
+def test_the_envelope_with_a_held_flap():
+    clean = run_json("envelope", FLAPS, "--cas-kt", "60:80:20")["cases"]
+    flapped = run_json("envelope", FLAPS, "--cas-kt", "60:80:20", "--control", "flap=20")["cases"]
+    for c, f in zip(clean, flapped):
+        assert f["controls_deg"]["flap"] == 20.0 and c["controls_deg"]["flap"] == 0.0
+        assert f["alpha_deg"] < c["alpha_deg"] - 1.0
+        assert f["trim"]["alpha_deg"] == pytest.approx(run_json(
+            "trim", FLAPS, "--cas-kt", f["cas_kt"], "--control", "flap=20")["alpha_deg"],
+            abs=1e-9)

@@ -24,6 +24,9 @@ struct EnvelopeOptions {
   std::vector<double> cas;               ///< m/s, calibrated airspeeds (each > 0)
   double altitude = 5000.0 * units::ft;  ///< m
   bool level = false;                    ///< level flight (throttle unknown) or the glide
+  /// Controls held at a deflection (name, rad) at every speed, e.g. a flap setting
+  /// (TrimTarget::held).
+  std::vector<std::pair<std::string, double>> held;
   /// The neutral dihedral is searched from [neutral_lo, neutral_hi] (rad) outwards.
   double neutral_lo = 0.0, neutral_hi = 8.0 * units::deg;
   int threads = 0;  ///< 0: all cores
