@@ -7,6 +7,7 @@
 #include <cmath>
 #include <iterator>
 #include <limits>
+#include <string_view>
 
 #include "airplane/math.hpp"
 #include "airplane/units.hpp"
@@ -66,6 +67,35 @@ constexpr const char* flap_style =
     "fill=\"#e67e22\" fill-opacity=\"0.55\" stroke=\"#a04000\" stroke-width=\"0.8\" "
     "stroke-linejoin=\"round\"";
 constexpr const char* cp_style = "fill=\"#ffffff\" stroke=\"#c0392b\" stroke-width=\"1.2\"";
+constexpr const char* thrust_style =
+    "stroke=\"#6a1b9a\" stroke-width=\"2\" fill=\"#6a1b9a\" stroke-linecap=\"round\"";
+// The drawn length of a thrust line, ft: an arrow from the point it acts at along it.
+constexpr double thrust_arrow_ft = 2.0;
+
+// A thrust arrow from p0 to p1 (page px): a line with a head; seen end on (p0 = p1), a circle
+// with a dot when it points at the viewer (`towards`), with a cross when away.
+void thrust_arrow(Doc& doc, const Vec2& p0, const Vec2& p1, bool towards,
+                  const std::string& title) {
+  const Vec2 d = p1 - p0;
+  const double n = d.norm();
+  doc.add("<g class=\"thrust\"><title>{}</title>", xml_escape(title));
+  if (n < 3.0) {
+    doc.add("<circle cx=\"{}\" cy=\"{}\" r=\"5\" fill=\"none\"/>", px(p0.x()), px(p0.y()));
+    if (towards)
+      doc.add("<circle cx=\"{}\" cy=\"{}\" r=\"1.5\"/>", px(p0.x()), px(p0.y()));
+    else
+      doc.add("<path d=\"M{} {}L{} {}M{} {}L{} {}\"/>", px(p0.x() - 3.5), px(p0.y() - 3.5),
+              px(p0.x() + 3.5), px(p0.y() + 3.5), px(p0.x() - 3.5), px(p0.y() + 3.5),
+              px(p0.x() + 3.5), px(p0.y() - 3.5));
+  } else {
+    const Vec2 u = d / n, w(-u.y(), u.x());
+    const Vec2 a = p1 - 8.0 * u + 4.0 * w, b = p1 - 8.0 * u - 4.0 * w;
+    doc.add("<line x1=\"{}\" y1=\"{}\" x2=\"{}\" y2=\"{}\"/><path d=\"M{} {}L{} {}L{} {}Z\"/>",
+            px(p0.x()), px(p0.y()), px(p1.x()), px(p1.y()), px(p1.x()), px(p1.y()), px(a.x()),
+            px(a.y()), px(b.x()), px(b.y()));
+  }
+  doc.add("</g>\n");
+}
 
 }  // namespace
 
@@ -84,6 +114,10 @@ std::string three_view_svg(const Airframe& airframe, const std::string& title, i
   };
   extend(Vec3::Zero());
   for (const PointMass& m : airframe.masses) extend(m.r / ft);
+  for (const Thrust& t : airframe.thrusts) {
+    extend(t.r_cg_b / ft);
+    extend(t.r_cg_b / ft + thrust_arrow_ft * t.e_b);
+  }
   for (const Panel& p : airframe.panels) outlines.push_back(panel_corners(p));
   // A panel made from sections is drawn as its strip's trapezoid.
   for (const PanelOutline& o : airframe.panel_outlines) {
@@ -244,6 +278,23 @@ std::string three_view_svg(const Airframe& airframe, const std::string& title, i
       doc.add("<circle class=\"cp\" cx=\"{}\" cy=\"{}\" r=\"2.6\"/>\n", px(q.x()), px(q.y()));
     }
     doc.add("</g>\n");
+    // The thrust lines: from the point each acts at, along it.
+    if (!airframe.thrusts.empty()) {
+      doc.add("<g {}>\n", thrust_style);
+      for (const Thrust& t : airframe.thrusts) {
+        const Vec3 r = t.r_cg_b / ft;
+        // The direction at the viewer: +y for the side view (nose to the right: seen from the
+        // right), -z for the top view (seen from above), +x for the front view.
+        const double towards = std::string_view(v.name) == "front" ? t.e_b.x()
+                               : std::string_view(v.name) == "top" ? -t.e_b.z()
+                                                                   : t.e_b.y();
+        thrust_arrow(doc, page(r), page(r + thrust_arrow_ft * t.e_b), towards > 0.0,
+                     fmt::format("{}: thrust line, T0 {} lbf, V0 {} kt", t.name,
+                                 decimal(t.static_thrust / units::lbf, 1),
+                                 decimal(t.zero_thrust_speed / units::kt, 1)));
+      }
+      doc.add("</g>\n");
+    }
     cg_symbol(doc, o, 6.0);
     doc.add("</g>\n");
   }
@@ -275,6 +326,17 @@ std::string three_view_svg(const Airframe& airframe, const std::string& title, i
     std::string names;
     for (const std::string& n : airframe.controls) names += (names.empty() ? "" : ", ") + n;
     doc.text(tx, y, "control surface: " + names, tick_font);
+    y += 20.0;
+  }
+  if (!airframe.thrusts.empty()) {
+    doc.add("<g {}>", thrust_style);
+    thrust_arrow(doc, Vec2(key.x(), y - 4.0), Vec2(key.x() + 24.0, y - 4.0), false, "thrust");
+    doc.add("</g>\n");
+    std::string names;
+    for (const Thrust& t : airframe.thrusts)
+      names += fmt::format("{}{} ({} lbf static)", names.empty() ? "" : ", ", t.name,
+                           decimal(t.static_thrust / units::lbf, 0));
+    doc.text(tx, y, "thrust line: " + names, tick_font);
     y += 20.0;
   }
   doc.add("<circle cx=\"{}\" cy=\"{}\" r=\"2.6\" {}/>\n", px(key.x() + 12.0), px(y - 4.0),

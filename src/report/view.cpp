@@ -108,6 +108,13 @@ json airframe_json(const ViewAirframe& va) {
     masses.push_back({{"name", i < af.mass_names.size() ? af.mass_names[i] : std::string()},
                       {"mass_kg", af.masses[i].mass},
                       {"r_m", vec_json(af.masses[i].r)}});
+  json thrusts = json::array();
+  for (const Thrust& t : af.thrusts)
+    thrusts.push_back({{"name", t.name},
+                       {"r_m", vec_json(t.r_cg_b)},
+                       {"direction", vec_json(t.e_b)},
+                       {"static_thrust_n", t.static_thrust},
+                       {"zero_thrust_speed_m_s", t.zero_thrust_speed}});
   return {{"label", va.label},
           {"name", af.name},
           {"mass_kg", af.mass},
@@ -116,7 +123,8 @@ json airframe_json(const ViewAirframe& va) {
           {"span_m", af.reference_span},
           {"panels", panels},
           {"flaps", flaps},
-          {"masses", masses}};
+          {"masses", masses},
+          {"thrusts", thrusts}};
 }
 
 json flight_json(const ViewFlight& f) {

@@ -555,6 +555,30 @@ TEST(ThreeViewSvg, DrawsEveryMassAndPanelOfTheBundledModelInEachView) {
   for (const double q : ratio) EXPECT_TRUE(near(q, ratio.front(), 0.02)) << q;
 }
 
+// The thrust lines: an arrow from the point of action along the thrust in the side and top
+// views (forward: to the right), seen end on in the front view (pointing at the viewer: a
+// circle with a dot); none for a model without thrust.
+TEST(ThreeViewSvg, DrawsTheThrustLines) {
+  const std::string svg = three_view_svg(bundled_airframe("cessna150-controls"), "");
+  EXPECT_TRUE(well_formed(svg));
+  for (const char* view : {"side", "top"}) {
+    const std::string g = element(svg, std::string("<g class=\"view ") + view + "\"");
+    ASSERT_EQ(count(g, "class=\"thrust\""), 1u) << view;
+    const auto lines = tags(element(g, "<g class=\"thrust\""), "line");
+    ASSERT_EQ(lines.size(), 1u) << view;
+    EXPECT_GT(std::stod(lines[0].at("x2")), std::stod(lines[0].at("x1")) + 10.0) << view;
+    EXPECT_TRUE(near(std::stod(lines[0].at("y2")), std::stod(lines[0].at("y1")), 0.0, 0.02));
+  }
+  const std::string front = element(element(svg, "<g class=\"view front\""), "<g class=\"thrust\"");
+  EXPECT_EQ(tags(front, "line").size(), 0u);
+  EXPECT_EQ(tags(front, "circle").size(), 2u);  // the ring and the dot
+  EXPECT_THAT(texts(svg),
+              ::testing::Contains(HasSubstr("thrust line: propeller (512 lbf static)")));
+  const std::string none = three_view_svg(bundled_airframe(), "");
+  EXPECT_EQ(count(none, "class=\"thrust\""), 0u);
+  EXPECT_THAT(none, Not(HasSubstr("thrust line")));
+}
+
 TEST(ThreeViewSvg, OneScaleForAllViews) {
   const Airframe af = bundled_airframe();
   const std::string svg = three_view_svg(af, "");

@@ -357,3 +357,17 @@ def test_paper_writes_the_view(tmp_path):
             assert page["imag_rad_s"] == pytest.approx(cli["imag_rad_s"], rel=1e-10, abs=1e-14)
     spiral = [next(m for m in s["modes"] if m["name"] == "spiral") for s in data["mode_sets"]]
     assert spiral[0]["real_per_s"] > 0 > spiral[1]["real_per_s"]  # the note's answer
+
+
+def test_thrust_lines_are_the_models(tmp_path):
+    run("view", "cessna150-controls", "-o", tmp_path / "c.html")
+    (af,) = page_data(tmp_path / "c.html")["airframes"]
+    info = json.loads(run("info", "cessna150-controls", "--json").stdout)
+    assert len(af["thrusts"]) == len(info["thrust"]) == 1
+    t, i = af["thrusts"][0], info["thrust"][0]
+    assert t["name"] == i["name"] == "propeller"
+    assert t["r_m"] == pytest.approx([v * FT for v in i["from_cg_ft"]], rel=1e-12)
+    assert t["direction"] == pytest.approx(i["direction"], abs=1e-15)
+    assert t["static_thrust_n"] == pytest.approx(i["static_thrust_lbf"] * 4.4482216152605, rel=1e-12)
+    run("view", "-o", tmp_path / "n.html")
+    assert page_data(tmp_path / "n.html")["airframes"][0]["thrusts"] == []

@@ -139,6 +139,13 @@
         side: THREE.DoubleSide, polygonOffset: true, polygonOffsetFactor: -1 })));
     }
     var span = af.span_m;
+    // The thrust lines: an arrow from the point each acts at, along it.
+    if (!opts.ghost && af.thrusts && af.thrusts.length) {
+      af.thrusts.forEach(function (t) {
+        group.add(new THREE.ArrowHelper(v3(t.direction).normalize(), v3(t.r_m), 0.2 * span,
+          0x6a1b9a, 0.05 * span, 0.025 * span));
+      });
+    }
     if (opts.masses) {
       var mmax = Math.max.apply(null, af.masses.map(function (m) { return m.mass_kg; }));
       var ball = new THREE.SphereBufferGeometry(1, 20, 14);
@@ -205,6 +212,13 @@
     mass.textContent = af0.masses.length + ' point masses, ' + af0.mass_kg.toFixed(1) + ' kg (' +
       (af0.mass_kg / 0.45359237).toFixed(0) + ' lb); ' + af0.panels.length + ' panels';
     legend.appendChild(mass);
+    (af0.thrusts || []).forEach(function (t) {
+      var li = document.createElement('li');
+      li.innerHTML = '<span class="swatch" style="background:#6a1b9a"></span>';
+      li.appendChild(document.createTextNode('thrust line ' + t.name + ': ' +
+        (t.static_thrust_n / 4.4482216152605).toFixed(0) + ' lbf static'));
+      legend.appendChild(li);
+    });
     $('airframe-name').textContent = af0.name;
     return {
       scene: w.scene,
