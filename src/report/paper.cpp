@@ -876,35 +876,42 @@ void envelope_section(Page& page, const NoteReproduction& r) {
   f.y_label = "neutral dihedral Γ0, deg";
   const Marker markers[] = {Marker::circle, Marker::square, Marker::diamond, Marker::triangle,
                             Marker::cross};
-  for (std::size_t k = 0; k < env.size(); ++k) {
-    const PlanformEnvelope& p = env[k];
-    PlotSeries sim{fmt::format("{}: simulated", to_string(p.planform)),
-                   {},
-                   {},
-                   static_cast<int>(k),
-                   true,
-                   false,
-                   markers[k % 5],
-                   1.5};
-    PlotSeries rule{fmt::format("{}: rule, κ = {:.3f}", to_string(p.planform), p.kappa_exact),
-                    {},
-                    {},
-                    static_cast<int>(k),
-                    true,
-                    true,
-                    Marker::none,
-                    1.2};
-    for (std::size_t i = 0; i < p.cases.size(); ++i) {
-      const EnvelopeCase& c = p.cases[i];
-      if (!c.trimmed) continue;
-      sim.x.push_back(x_of(c));
-      sim.y.push_back(gamma0_of(c));
-      rule.x.push_back(x_of(c));
-      rule.y.push_back(p.gamma0_rule_exact[i] / u::deg);
+  // Per planform, its simulated Γ0 and the rule's, each against x(planform, case index) (cases
+  // without a trim left out).
+  const auto add_gamma0_series = [&](PlotSpec& plot, bool kappa_in_label, const auto& x) {
+    for (std::size_t k = 0; k < env.size(); ++k) {
+      const PlanformEnvelope& p = env[k];
+      PlotSeries sim{fmt::format("{}: simulated", to_string(p.planform)),
+                     {},
+                     {},
+                     static_cast<int>(k),
+                     true,
+                     false,
+                     markers[k % 5],
+                     1.5};
+      PlotSeries rule{
+          kappa_in_label ? fmt::format("{}: rule, κ = {:.3f}", to_string(p.planform), p.kappa_exact)
+                         : fmt::format("{}: rule", to_string(p.planform)),
+          {},
+          {},
+          static_cast<int>(k),
+          true,
+          true,
+          Marker::none,
+          1.2};
+      for (std::size_t i = 0; i < p.cases.size(); ++i) {
+        if (!p.cases[i].trimmed) continue;
+        sim.x.push_back(x(p, i));
+        sim.y.push_back(gamma0_of(p.cases[i]));
+        rule.x.push_back(x(p, i));
+        rule.y.push_back(p.gamma0_rule_exact[i] / u::deg);
+      }
+      plot.series.push_back(sim);
+      plot.series.push_back(rule);
     }
-    f.series.push_back(sim);
-    f.series.push_back(rule);
-  }
+  };
+  add_gamma0_series(f, true,
+                    [&](const PlanformEnvelope& p, std::size_t i) { return x_of(p.cases[i]); });
   f.legend = PlotSpec::Legend::outside_right;
   page.file("fig-envelope-gamma0.svg", plot_svg(f));
 
@@ -913,33 +920,8 @@ void envelope_section(Page& page, const NoteReproduction& r) {
   fv.title = "Neutral dihedral against speed";
   fv.x_label = "calibrated airspeed, kt";
   fv.y_label = "neutral dihedral Γ0, deg";
-  for (std::size_t k = 0; k < env.size(); ++k) {
-    const PlanformEnvelope& p = env[k];
-    PlotSeries sim{fmt::format("{}: simulated", to_string(p.planform)),
-                   {},
-                   {},
-                   static_cast<int>(k),
-                   true,
-                   false,
-                   markers[k % 5],
-                   1.5};
-    PlotSeries rule{fmt::format("{}: rule", to_string(p.planform)),
-                    {},
-                    {},
-                    static_cast<int>(k),
-                    true,
-                    true,
-                    Marker::none,
-                    1.2};
-    for (std::size_t i = 0; i < p.cases.size(); ++i) {
-      sim.x.push_back(r.envelope_cas[i] / u::kt);
-      sim.y.push_back(gamma0_of(p.cases[i]));
-      rule.x.push_back(r.envelope_cas[i] / u::kt);
-      rule.y.push_back(p.gamma0_rule_exact[i] / u::deg);
-    }
-    fv.series.push_back(sim);
-    fv.series.push_back(rule);
-  }
+  add_gamma0_series(
+      fv, false, [&](const PlanformEnvelope&, std::size_t i) { return r.envelope_cas[i] / u::kt; });
   PlotSeries level{
       "rectangular, level flight: simulated", {}, {}, 3, true, false, Marker::cross, 1.5};
   for (std::size_t i = 0; i < r.envelope_level.size(); ++i) {
