@@ -4,6 +4,8 @@
 #include <gmock/gmock.h>
 
 #include <limits>
+#include <string>
+#include <utility>
 
 #include "airplane/io/inputs_file.hpp"
 #include "support/test_support.hpp"
@@ -336,66 +338,65 @@ TEST(InputsFile, ErrorsSayWhereWhatWasExpectedAndWhatWasFound) {
     return input_error_of([&] { parse_inputs(text, "i.toml"); });
   };
   const std::string head = "[[input]]\ncontrol = \"elevator\"\n";
-  EXPECT_THAT(err("# nothing\n"), HasSubstr("i.toml: the file holds nothing but comments"));
-  EXPECT_THAT(err("[input]\ncontrol = \"x\"\n"),
-              HasSubstr("i.toml:1:1: inputs file: input: expected one or more [[input]] tables, "
-                        "found a table"));
-  EXPECT_THAT(err("[[inputs]]\ncontrol = \"x\"\n"),
-              HasSubstr("inputs file: unknown key 'inputs' (did you mean 'input'?)"));
-  EXPECT_THAT(err(head + "type = \"spike\"\n"),
-              HasSubstr("i.toml:3:8: input 1: type: expected one of \"step\", \"doublet\", "
-                        "\"pulse\", \"ramp\", \"table\", found \"spike\""));
-  EXPECT_THAT(err(head + "start_s = 1\namplitude_deg = 1\n"),
-              HasSubstr("input 1: missing key 'type'"));
-  EXPECT_THAT(err(head + "type = \"step\"\namplitude_deg = 1\n"),
-              HasSubstr("input 1: missing key start_s (a time)"));
-  EXPECT_THAT(err(head + "type = \"step\"\nstart_s = -1\namplitude_deg = 1\n"),
-              HasSubstr("i.toml:4:11: input 1: start_s: expected a value >= 0, found -1"));
-  EXPECT_THAT(err(head + "type = \"step\"\nstart_s = 1\namplitude_deg = 120\n"),
-              HasSubstr("i.toml:5:17: input 1: amplitude_deg: expected a value within +-90 deg, "
-                        "found 120"));
-  EXPECT_THAT(err(head + "type = \"step\"\nstart_s = 1\namplitude = 1\n"),
-              HasSubstr("i.toml:5:1: input 1: amplitude: the key has no unit"));
-  EXPECT_THAT(err(head + "type = \"step\"\nstart_s = 1\namplitude_deg = 1\nduration_s = 1\n"),
-              HasSubstr("i.toml:6:1: input 1: unknown key 'duration_s'"));
-  EXPECT_THAT(err(head + "type = \"doublet\"\nstart_s = 1\namplitude_deg = 1\n"),
-              HasSubstr("input 1: missing key duration_s or half_period_s"));
-  EXPECT_THAT(
-      err(head + "type = \"doublet\"\nstart_s = 1\nduration_s = 1\nhalf_period_s = 0.5\n"
-                 "amplitude_deg = 1\n"),
-      HasSubstr("i.toml:6:17: input 1: half_period_s: the doublet's length is already given"));
-  EXPECT_THAT(err(head + "type = \"pulse\"\nstart_s = 1\nduration_s = 0\namplitude_deg = 1\n"),
-              HasSubstr("i.toml:5:14: input 1: duration_s: expected a value > 0, found 0"));
-  EXPECT_THAT(err(head + "type = \"ramp\"\nstart_s = 1\nend_s = 2\n"),
-              HasSubstr("input 1: missing key to_deg or to_rad (the value at the end) or "
-                        "rate_deg_s or rate_rad_s (the rate)"));
-  EXPECT_THAT(err(head + "type = \"ramp\"\nstart_s = 2\nend_s = 1\nto_deg = 3\n"),
-              HasSubstr("i.toml:5:9: input 1: end_s: expected a time after start_s = 2 s, "
-                        "found 1 s"));
-  EXPECT_THAT(err(head + "type = \"ramp\"\nstart_s = 2\nto_deg = 3\n"),
-              HasSubstr("input 1: missing key end_s or duration_s"));
-  EXPECT_THAT(err(head + "type = \"ramp\"\nstart_s = 2\nend_s = 3\nto_deg = 3\nrate_deg_s = 1\n"),
-              HasSubstr("input 1: give to_deg or to_rad or rate_deg_s or rate_rad_s, not both"));
-  EXPECT_THAT(err(head + "type = \"table\"\npoints_deg = [[0, 1]]\n"),
-              HasSubstr("i.toml:4:14: input 1: points_deg: expected an array of at least two "
-                        "[time_s, value] pairs, found an array of 1"));
-  EXPECT_THAT(err(head + "type = \"table\"\npoints_deg = [[0, 1], [2, 3, 4]]\n"),
-              HasSubstr("i.toml:4:23: input 1: points_deg[1]: expected a pair [time_s, value], "
-                        "found an array of 3"));
-  EXPECT_THAT(err(head + "type = \"table\"\npoints_deg = [[1, 1], [0.5, 3]]\n"),
-              HasSubstr("i.toml:4:24: input 1: points_deg[1]: expected a time >= the point "
-                        "before's 1 s (times must not decrease), found 0.5"));
-  EXPECT_THAT(err(head + "type = \"table\"\npoints_deg = [[1, 1], [1, 3], [1, 4]]\n"),
-              HasSubstr("input 1: points_deg[2]: expected at most two points at 1 s"));
-  EXPECT_THAT(err(head + "type = \"table\"\npoints_deg = [[0, \"a\"], [1, 3]]\n"),
-              HasSubstr("i.toml:4:19: input 1: points_deg[0]: expected a number, found the "
-                        "string \"a\""));
-  EXPECT_THAT(err(head + "type = \"table\"\n"),
-              HasSubstr("input 1: missing key points_deg or points_rad"));
-  EXPECT_THAT(err("[[input]]\ntype = \"step\"\n"),
-              HasSubstr("input 1: missing key 'control' (expected a string)"));
-  EXPECT_THAT(err("[[input]]\ncontrol = 3\n"),
-              HasSubstr("i.toml:2:11: input 1: control: expected a string, found the integer 3"));
+  // Each file (after `head` where it uses it) and the message's part it must raise.
+  const std::pair<std::string, std::string> cases[] = {
+      {"# nothing\n", "i.toml: the file holds nothing but comments"},
+      {"[input]\ncontrol = \"x\"\n",
+       "i.toml:1:1: inputs file: input: expected one or more [[input]] tables, "
+       "found a table"},
+      {"[[inputs]]\ncontrol = \"x\"\n",
+       "inputs file: unknown key 'inputs' (did you mean 'input'?)"},
+      {head + "type = \"spike\"\n",
+       "i.toml:3:8: input 1: type: expected one of \"step\", \"doublet\", "
+       "\"pulse\", \"ramp\", \"table\", found \"spike\""},
+      {head + "start_s = 1\namplitude_deg = 1\n", "input 1: missing key 'type'"},
+      {head + "type = \"step\"\namplitude_deg = 1\n", "input 1: missing key start_s (a time)"},
+      {head + "type = \"step\"\nstart_s = -1\namplitude_deg = 1\n",
+       "i.toml:4:11: input 1: start_s: expected a value >= 0, found -1"},
+      {head + "type = \"step\"\nstart_s = 1\namplitude_deg = 120\n",
+       "i.toml:5:17: input 1: amplitude_deg: expected a value within +-90 deg, "
+       "found 120"},
+      {head + "type = \"step\"\nstart_s = 1\namplitude = 1\n",
+       "i.toml:5:1: input 1: amplitude: the key has no unit"},
+      {head + "type = \"step\"\nstart_s = 1\namplitude_deg = 1\nduration_s = 1\n",
+       "i.toml:6:1: input 1: unknown key 'duration_s'"},
+      {head + "type = \"doublet\"\nstart_s = 1\namplitude_deg = 1\n",
+       "input 1: missing key duration_s or half_period_s"},
+      {head + "type = \"doublet\"\nstart_s = 1\nduration_s = 1\nhalf_period_s = 0.5\n"
+              "amplitude_deg = 1\n",
+       "i.toml:6:17: input 1: half_period_s: the doublet's length is already given"},
+      {head + "type = \"pulse\"\nstart_s = 1\nduration_s = 0\namplitude_deg = 1\n",
+       "i.toml:5:14: input 1: duration_s: expected a value > 0, found 0"},
+      {head + "type = \"ramp\"\nstart_s = 1\nend_s = 2\n",
+       "input 1: missing key to_deg or to_rad (the value at the end) or "
+       "rate_deg_s or rate_rad_s (the rate)"},
+      {head + "type = \"ramp\"\nstart_s = 2\nend_s = 1\nto_deg = 3\n",
+       "i.toml:5:9: input 1: end_s: expected a time after start_s = 2 s, "
+       "found 1 s"},
+      {head + "type = \"ramp\"\nstart_s = 2\nto_deg = 3\n",
+       "input 1: missing key end_s or duration_s"},
+      {head + "type = \"ramp\"\nstart_s = 2\nend_s = 3\nto_deg = 3\nrate_deg_s = 1\n",
+       "input 1: give to_deg or to_rad or rate_deg_s or rate_rad_s, not both"},
+      {head + "type = \"table\"\npoints_deg = [[0, 1]]\n",
+       "i.toml:4:14: input 1: points_deg: expected an array of at least two "
+       "[time_s, value] pairs, found an array of 1"},
+      {head + "type = \"table\"\npoints_deg = [[0, 1], [2, 3, 4]]\n",
+       "i.toml:4:23: input 1: points_deg[1]: expected a pair [time_s, value], "
+       "found an array of 3"},
+      {head + "type = \"table\"\npoints_deg = [[1, 1], [0.5, 3]]\n",
+       "i.toml:4:24: input 1: points_deg[1]: expected a time >= the point "
+       "before's 1 s (times must not decrease), found 0.5"},
+      {head + "type = \"table\"\npoints_deg = [[1, 1], [1, 3], [1, 4]]\n",
+       "input 1: points_deg[2]: expected at most two points at 1 s"},
+      {head + "type = \"table\"\npoints_deg = [[0, \"a\"], [1, 3]]\n",
+       "i.toml:4:19: input 1: points_deg[0]: expected a number, found the "
+       "string \"a\""},
+      {head + "type = \"table\"\n", "input 1: missing key points_deg or points_rad"},
+      {"[[input]]\ntype = \"step\"\n", "input 1: missing key 'control' (expected a string)"},
+      {"[[input]]\ncontrol = 3\n",
+       "i.toml:2:11: input 1: control: expected a string, found the integer 3"},
+  };
+  for (const auto& [text, message] : cases) EXPECT_THAT(err(text), HasSubstr(message)) << text;
 }
 
 }  // namespace airplane::test
