@@ -453,6 +453,273 @@ void import_masses(const AvlGeometry& g, const std::optional<AvlMass>& mass, dou
   }
 }
 
+// What the import of the surfaces shares: the names given so far, one airfoil per distinct
+// camber line, the roles' clues and AVL's component of each surface made.
+struct SurfaceImport {
+  const AvlGeometry& g;
+  double L;  // m per length of the files
+  const std::filesystem::path& base_dir;
+  AvlImport& out;
+  std::set<std::string> surface_names, airfoil_names;
+  std::map<std::string, std::string> airfoil_of_key;
+  bool design_noted = false, cdcl_missing = false;
+  std::vector<RoleGuess> roles;
+  // AVL's component of each surface made (ainput.f, amake.f): COMPONENT's Lcomp, else the
+  // surface's own number, counting YDUPLICATE images (which share their original's).
+  std::vector<int> components;
+  int avl_surfaces = 0;
+};
+
+using Annotations = std::map<std::string, std::pair<std::string, SourceLocation>>;
+
+const std::pair<std::string, SourceLocation>* noted(const Annotations& notes, const char* key) {
+  const auto it = notes.find(key);
+  return it == notes.end() ? nullptr : &it->second;
+}
+
+// NOALBE and NOLOAD surfaces are not part of the airplane: left out, saying so; NOWAKE is
+// noted; YDUPLICATE needs iYsym = 0.
+bool left_out(const AvlSurface& f, SurfaceImport& in) {
+  if (f.noalbe || f.noload) {
+    in.out.notes.push_back(
+        fmt::format("SURFACE '{}' ({}): {} - not part of the airplane (a ground "
+                    "plane, a wall, another aircraft): left out",
+                    f.name, f.where.str(), f.noload ? "NOLOAD" : "NOALBE"));
+    return true;
+  }
+  if (f.nowake)
+    in.out.notes.push_back(
+        fmt::format("SURFACE '{}' ({}): NOWAKE - flown as a lifting surface "
+                    "with its wake",
+                    f.name, f.where.str()));
+  if (in.g.iysym != 0 && f.y_duplicate)
+    throw InputError(f.y_duplicate_where,
+                     fmt::format("SURFACE '{}': YDUPLICATE: expected it only with "
+                                 "iYsym = 0 (AVL's rule), found iYsym = {}",
+                                 f.name, in.g.iysym));
+  return false;
+}
+
+// The section's airfoil: one per distinct camber line, CLAF and CDCL.
+std::string section_airfoil(const AvlSection& c, const AvlSurface& f, double slope_share,
+                            SurfaceImport& in) {
+  const std::string key = section_key(c, slope_share);
+  auto it = in.airfoil_of_key.find(key);
+  if (it != in.airfoil_of_key.end()) return it->second;
+  const NacaSection sec = section_of(c, in.base_dir, slope_share);
+  std::string base = c.camber.kind == AvlCamber::Kind::naca   ? "naca" + c.camber.naca
+                     : c.camber.kind == AvlCamber::Kind::flat ? "flat"
+                                                              : f.name + "-section";
+  AirfoilSpec a;
+  a.name = item_name(base, in.airfoil_names, "section");
+  a.where = c.camber.kind == AvlCamber::Kind::flat ? c.where : c.camber.where;
+  try {
+    a.table = std::make_shared<const AirfoilTable>(naca_table(a.name, sec));
+  } catch (const InputError& e) {
+    throw InputError(a.where, fmt::format("SURFACE '{}': {}", f.name, e.detail()));
+  }
+  in.out.spec.airfoils.push_back(std::move(a));
+  in.out.sections.push_back(sec);
+  if (!c.cdcl) in.cdcl_missing = true;
+  return in.airfoil_of_key.emplace(key, in.out.spec.airfoils.back().name).first->second;
+}
+
+// A section's CONTROLs, each held to the model format's hinge limit.
+std::vector<ControlSpec> import_controls(const AvlSection& c) {
+  std::vector<ControlSpec> controls;
+  for (const AvlControl& k : c.controls) {
+    check_limit(k.where, fmt::format("CONTROL '{}': Xhinge", k.name), k.xhinge,
+                SpecSection::control, "hinge_xc", k.xhinge);
+    ControlSpec cs;
+    cs.name = k.name;
+    cs.gain = k.gain;
+    cs.hinge_xc = k.xhinge;
+    cs.hinge_axis = body_of(k.hinge_vector);
+    cs.mirror_sign = k.sign_duplicate;
+    cs.where = k.where;
+    controls.push_back(std::move(cs));
+  }
+  return controls;
+}
+
+// One SECTION in body axes and SI: SCALE, then TRANSLATE, then ANGLE (avl_doc.txt, "SCALE",
+// "TRANSLATE", "ANGLE"), with its airfoil and controls. `last`: the surface's last section.
+SectionSpec import_section(const AvlSection& c, const AvlSurface& f, bool last, double slope_share,
+                           SurfaceImport& in) {
+  if (!c.design.empty() && !in.design_noted) {
+    in.out.notes.push_back(
+        fmt::format("DESIGN ({}): design variables are not modelled, "
+                    "ignored",
+                    c.where.str()));
+    in.design_noted = true;
+  }
+  if (c.camber.range)
+    in.out.notes.push_back(
+        fmt::format("{} ({}): the x/c range {:.6g} {:.6g} is not modelled: "
+                    "the whole camber line is used",
+                    c.camber.kind == AvlCamber::Kind::file ? "AFILE" : "AIRFOIL",
+                    c.camber.where.str(), (*c.camber.range)[0], (*c.camber.range)[1]));
+  SectionSpec s;
+  const Vec3 p = c.leading_edge.cwiseProduct(f.scale) + f.translate;
+  const std::string what = fmt::format("SECTION of SURFACE '{}'", f.name);
+  s.leading_edge = in.L * body_of(p);
+  if (!s.leading_edge.allFinite())
+    finite_si(c.data_where, what + ": Xle Yle Zle", s.leading_edge.norm());
+  s.chord = finite_si(c.data_where, what + ": Chord", in.L * f.scale.x() * c.chord);
+  check_limit(c.data_where, what + ": Chord (times SCALE's Xscale)", s.chord, SpecSection::section,
+              "chord", f.scale.x() * c.chord);
+  s.incidence = (c.incidence_deg + f.angle_deg) * units::deg;
+  check_limit(c.data_where, what + ": Ainc (plus ANGLE), deg", s.incidence, SpecSection::section,
+              "incidence", c.incidence_deg + f.angle_deg);
+  // A segment's strips: the surface's Nspan when it gives one (AVL then ignores the
+  // sections'), else the section's; the last section's belong to no segment.
+  if (!f.nspan && !last && c.nspan) {
+    s.strips = *c.nspan;
+    check_limit(c.data_where, what + ": Nspan", s.strips, SpecSection::section, "strips", s.strips);
+  }
+  if (!f.nspan && !last && c.sspace) {
+    s.spacing = *c.sspace;
+    check_limit(c.data_where, what + ": Sspace", *s.spacing, SpecSection::section, "spacing",
+                *s.spacing);
+  }
+  s.where = c.where;
+  s.airfoil = section_airfoil(c, f, slope_share, in);
+  s.airfoil_where = c.where;
+  s.controls = import_controls(c);
+  return s;
+}
+
+// A generator of ours (export_avl()'s annotation planform=...): the surface rebuilt as it was.
+void rebuild_planform(const Annotations& notes, SurfaceSpec& s) {
+  const auto* planform = noted(notes, "planform");
+  if (!planform) return;
+  s.planform = planform->first == "elliptic"     ? Planform::elliptic
+               : planform->first == "triangular" ? Planform::triangular
+                                                 : Planform::rectangular;
+  const auto* root = noted(notes, "root_m");
+  const char* keys[] = {"span_m", "area_m2", "strips", "incidence_deg", "dihedral_deg", "mirror"};
+  for (const char* k : keys)
+    if (!noted(notes, k))
+      throw InputError(planform->second, fmt::format("{}: planform: expected {} with it, "
+                                                     "found none",
+                                                     avl_annotation_tag, k));
+  if (!root)
+    throw InputError(planform->second, fmt::format("{}: planform: expected root_m=X,Y,Z "
+                                                   "with it, found none",
+                                                   avl_annotation_tag));
+  double xyz[3];
+  std::string r = root->first;
+  for (int k = 0; k < 3; ++k) {
+    const std::size_t comma = r.find(',');
+    xyz[k] = annotation_number({r.substr(0, comma), root->second}, "root_m");
+    r = comma == std::string::npos ? std::string() : r.substr(comma + 1);
+  }
+  s.root = Vec3(xyz[0], xyz[1], xyz[2]);
+  s.span = annotation_number(*noted(notes, "span_m"), "span_m");
+  s.area = annotation_number(*noted(notes, "area_m2"), "area_m2");
+  s.strips = static_cast<int>(annotation_number(*noted(notes, "strips"), "strips"));
+  s.incidence = annotation_number(*noted(notes, "incidence_deg"), "incidence_deg") * units::deg;
+  s.dihedral = annotation_number(*noted(notes, "dihedral_deg"), "dihedral_deg") * units::deg;
+  s.mirror = noted(notes, "mirror")->first == "true";
+  s.sections.clear();
+  s.lattice_chordwise = 0;
+}
+
+// The clues to a surface's role: its area, whether it stands more than it lies, where it is,
+// and the annotation role=... of our own export.
+RoleGuess role_guess(const std::vector<SectionSpec>& sections, const Annotations& notes) {
+  RoleGuess r;
+  double dy = 0.0, dz = 0.0;
+  for (std::size_t k = 0; k + 1 < sections.size(); ++k) {
+    const Vec3 d = sections[k + 1].leading_edge - sections[k].leading_edge;
+    dy += std::abs(d.y());
+    dz += std::abs(d.z());
+    r.area += 0.5 * (sections[k].chord + sections[k + 1].chord) * std::hypot(d.y(), d.z());
+  }
+  r.vertical = dz > dy;
+  for (const SectionSpec& c : sections)
+    r.x += c.leading_edge.x() / static_cast<double>(sections.size());
+  if (const auto* role = noted(notes, "role")) {
+    r.role = role->first == "wing"    ? SurfaceRole::wing
+             : role->first == "htail" ? SurfaceRole::htail
+             : role->first == "fin"   ? SurfaceRole::fin
+                                      : SurfaceRole::other;
+    r.noted = true;
+  }
+  return r;
+}
+
+// YDUPLICATE about another plane than Y = 0: the image as a surface of its own, its sections
+// mirrored about Y = y0 and listed the other way, so that it still runs in +y; its controls
+// deflect by SgnDup times the original's.
+SurfaceSpec y_duplicate_image(const SurfaceSpec& original, const std::string& avl_name, double y0,
+                              std::set<std::string>& names) {
+  SurfaceSpec d = original;
+  d.name = item_name(avl_name + "-image", names, "surface");
+  d.mirror = false;
+  std::reverse(d.sections.begin(), d.sections.end());
+  // A segment's strips and spacing belong to its first section: move them one down.
+  for (std::size_t k = 0; k + 1 < d.sections.size(); ++k) {
+    d.sections[k].strips = d.sections[k + 1].strips;
+    d.sections[k].spacing = d.sections[k + 1].spacing;
+  }
+  for (SectionSpec& c : d.sections) {
+    c.leading_edge.y() = 2.0 * y0 - c.leading_edge.y();
+    for (ControlSpec& k : c.controls) {
+      k.gain *= k.mirror_sign;
+      k.hinge_axis.y() = -k.hinge_axis.y();
+      k.hinge_axis = -k.hinge_axis;  // a mirror turns a rotation's sense
+    }
+  }
+  return d;
+}
+
+// One SURFACE (and its YDUPLICATE image) as our surfaces, with their roles' clues and
+// components.
+void import_surface(const AvlSurface& f, SurfaceImport& in) {
+  const int component = f.component.value_or(in.avl_surfaces + 1);
+  in.avl_surfaces += f.y_duplicate ? 2 : 1;
+  if (left_out(f, in)) return;
+  const Annotations notes = annotations_of(f.annotations);
+  // Our own export writes an opposed pair as one sheet of the pair's summed section: each
+  // copy gets half its slope back.
+  const bool opposed =
+      noted(notes, "opposed_pair") && noted(notes, "opposed_pair")->first == "true";
+  const double slope_share = opposed ? 0.5 : 1.0;
+  std::vector<SectionSpec> sections;
+  for (const AvlSection& c : f.sections)
+    sections.push_back(import_section(c, f, &c == &f.sections.back(), slope_share, in));
+  SurfaceSpec s;
+  s.name = item_name(f.name, in.surface_names, "surface");
+  s.where = f.where;
+  s.airfoil = sections.front().airfoil;
+  s.airfoil_where = sections.front().airfoil_where;
+  s.mirror = in.g.iysym != 0 || (f.y_duplicate && *f.y_duplicate == 0.0);
+  s.strips = f.nspan ? *f.nspan : 0;
+  s.spacing = f.sspace.value_or(1.0);
+  s.lattice_chordwise = f.nchord;
+  const std::string what = fmt::format("SURFACE '{}'", f.name);
+  check_limit(f.data_where, what + ": Nchord", f.nchord, SpecSection::surface, "lattice_chordwise",
+              f.nchord);
+  if (f.nspan) {
+    check_limit(f.data_where, what + ": Nspan", s.strips, SpecSection::surface, "strips", s.strips);
+    check_limit(f.data_where, what + ": Sspace", s.spacing, SpecSection::surface, "spacing",
+                s.spacing);
+  }
+  s.sections = sections;
+  s.opposed_pair = opposed;
+  rebuild_planform(notes, s);
+  in.roles.push_back(role_guess(sections, notes));
+  in.out.spec.surfaces.push_back(std::move(s));
+  in.components.push_back(component);
+  if (f.y_duplicate && *f.y_duplicate != 0.0) {
+    in.out.spec.surfaces.push_back(y_duplicate_image(in.out.spec.surfaces.back(), f.name,
+                                                     in.L * *f.y_duplicate, in.surface_names));
+    in.roles.push_back(in.roles.back());
+    in.components.push_back(component);
+  }
+}
+
 }  // namespace
 
 AvlImport import_avl(const AvlGeometry& g, const std::optional<AvlMass>& mass,
@@ -471,234 +738,15 @@ AvlImport import_avl(const AvlGeometry& g, const std::optional<AvlMass>& mass,
       g.title, g.sref, g.cref, g.bref, L);
   import_header(g, mass.has_value(), L, out);
   import_bodies(g, L, base_dir, out);
-
-  std::set<std::string> surface_names, airfoil_names;
-  std::map<std::string, std::string> airfoil_of_key;
-  bool design_noted = false, cdcl_missing = false;
-  std::vector<RoleGuess> roles;
-  // AVL's component of each surface made (ainput.f, amake.f): COMPONENT's Lcomp, else the
-  // surface's own number, counting YDUPLICATE images (which share their original's).
-  std::vector<int> components;
-  int avl_surfaces = 0;
-  for (const AvlSurface& f : g.surfaces) {
-    const int component = f.component.value_or(avl_surfaces + 1);
-    avl_surfaces += f.y_duplicate ? 2 : 1;
-    if (f.noalbe || f.noload) {
-      out.notes.push_back(
-          fmt::format("SURFACE '{}' ({}): {} - not part of the airplane (a ground "
-                      "plane, a wall, another aircraft): left out",
-                      f.name, f.where.str(), f.noload ? "NOLOAD" : "NOALBE"));
-      continue;
-    }
-    if (f.nowake)
-      out.notes.push_back(
-          fmt::format("SURFACE '{}' ({}): NOWAKE - flown as a lifting surface "
-                      "with its wake",
-                      f.name, f.where.str()));
-    if (g.iysym != 0 && f.y_duplicate)
-      throw InputError(f.y_duplicate_where,
-                       fmt::format("SURFACE '{}': YDUPLICATE: expected it only with "
-                                   "iYsym = 0 (AVL's rule), found iYsym = {}",
-                                   f.name, g.iysym));
-    const auto notes = annotations_of(f.annotations);
-    const auto noted = [&](const char* key) -> const std::pair<std::string, SourceLocation>* {
-      const auto it = notes.find(key);
-      return it == notes.end() ? nullptr : &it->second;
-    };
-    // Our own export writes an opposed pair as one sheet of the pair's summed section: each
-    // copy gets half its slope back.
-    const bool opposed = noted("opposed_pair") && noted("opposed_pair")->first == "true";
-    const double slope_share = opposed ? 0.5 : 1.0;
-    // The surface's sections in body axes and SI: SCALE, then TRANSLATE, then ANGLE
-    // (avl_doc.txt, "SCALE", "TRANSLATE", "ANGLE").
-    std::vector<SectionSpec> sections;
-    for (const AvlSection& c : f.sections) {
-      if (!c.design.empty() && !design_noted) {
-        out.notes.push_back(
-            fmt::format("DESIGN ({}): design variables are not modelled, "
-                        "ignored",
-                        c.where.str()));
-        design_noted = true;
-      }
-      if (c.camber.range)
-        out.notes.push_back(
-            fmt::format("{} ({}): the x/c range {:.6g} {:.6g} is not modelled: "
-                        "the whole camber line is used",
-                        c.camber.kind == AvlCamber::Kind::file ? "AFILE" : "AIRFOIL",
-                        c.camber.where.str(), (*c.camber.range)[0], (*c.camber.range)[1]));
-      SectionSpec s;
-      const Vec3 p = c.leading_edge.cwiseProduct(f.scale) + f.translate;
-      const std::string what = fmt::format("SECTION of SURFACE '{}'", f.name);
-      s.leading_edge = L * body_of(p);
-      if (!s.leading_edge.allFinite())
-        finite_si(c.data_where, what + ": Xle Yle Zle", s.leading_edge.norm());
-      s.chord = finite_si(c.data_where, what + ": Chord", L * f.scale.x() * c.chord);
-      check_limit(c.data_where, what + ": Chord (times SCALE's Xscale)", s.chord,
-                  SpecSection::section, "chord", f.scale.x() * c.chord);
-      s.incidence = (c.incidence_deg + f.angle_deg) * units::deg;
-      check_limit(c.data_where, what + ": Ainc (plus ANGLE), deg", s.incidence,
-                  SpecSection::section, "incidence", c.incidence_deg + f.angle_deg);
-      // A segment's strips: the surface's Nspan when it gives one (AVL then ignores the
-      // sections'), else the section's; the last section's belong to no segment.
-      const bool last = &c == &f.sections.back();
-      if (!f.nspan && !last && c.nspan) {
-        s.strips = *c.nspan;
-        check_limit(c.data_where, what + ": Nspan", s.strips, SpecSection::section, "strips",
-                    s.strips);
-      }
-      if (!f.nspan && !last && c.sspace) {
-        s.spacing = *c.sspace;
-        check_limit(c.data_where, what + ": Sspace", *s.spacing, SpecSection::section, "spacing",
-                    *s.spacing);
-      }
-      s.where = c.where;
-      // The section's airfoil: one per distinct camber line, CLAF and CDCL.
-      const std::string key = section_key(c, slope_share);
-      auto it = airfoil_of_key.find(key);
-      if (it == airfoil_of_key.end()) {
-        const NacaSection sec = section_of(c, base_dir, slope_share);
-        std::string base = c.camber.kind == AvlCamber::Kind::naca   ? "naca" + c.camber.naca
-                           : c.camber.kind == AvlCamber::Kind::flat ? "flat"
-                                                                    : f.name + "-section";
-        AirfoilSpec a;
-        a.name = item_name(base, airfoil_names, "section");
-        a.where = c.camber.kind == AvlCamber::Kind::flat ? c.where : c.camber.where;
-        try {
-          a.table = std::make_shared<const AirfoilTable>(naca_table(a.name, sec));
-        } catch (const InputError& e) {
-          throw InputError(a.where, fmt::format("SURFACE '{}': {}", f.name, e.detail()));
-        }
-        spec.airfoils.push_back(std::move(a));
-        out.sections.push_back(sec);
-        if (!c.cdcl) cdcl_missing = true;
-        it = airfoil_of_key.emplace(key, spec.airfoils.back().name).first;
-      }
-      s.airfoil = it->second;
-      s.airfoil_where = c.where;
-      for (const AvlControl& k : c.controls) {
-        check_limit(k.where, fmt::format("CONTROL '{}': Xhinge", k.name), k.xhinge,
-                    SpecSection::control, "hinge_xc", k.xhinge);
-        ControlSpec cs;
-        cs.name = k.name;
-        cs.gain = k.gain;
-        cs.hinge_xc = k.xhinge;
-        cs.hinge_axis = body_of(k.hinge_vector);
-        cs.mirror_sign = k.sign_duplicate;
-        cs.where = k.where;
-        s.controls.push_back(std::move(cs));
-      }
-      sections.push_back(std::move(s));
-    }
-    SurfaceSpec s;
-    s.name = item_name(f.name, surface_names, "surface");
-    s.where = f.where;
-    s.airfoil = sections.front().airfoil;
-    s.airfoil_where = sections.front().airfoil_where;
-    s.mirror = g.iysym != 0 || (f.y_duplicate && *f.y_duplicate == 0.0);
-    s.strips = f.nspan ? *f.nspan : 0;
-    s.spacing = f.sspace.value_or(1.0);
-    s.lattice_chordwise = f.nchord;
-    const std::string what = fmt::format("SURFACE '{}'", f.name);
-    check_limit(f.data_where, what + ": Nchord", f.nchord, SpecSection::surface,
-                "lattice_chordwise", f.nchord);
-    if (f.nspan) {
-      check_limit(f.data_where, what + ": Nspan", s.strips, SpecSection::surface, "strips",
-                  s.strips);
-      check_limit(f.data_where, what + ": Sspace", s.spacing, SpecSection::surface, "spacing",
-                  s.spacing);
-    }
-    s.sections = sections;
-    s.opposed_pair = opposed;
-    // A generator of ours (export_avl()'s annotation): rebuilt as it was.
-    if (const auto* planform = noted("planform")) {
-      s.planform = planform->first == "elliptic"     ? Planform::elliptic
-                   : planform->first == "triangular" ? Planform::triangular
-                                                     : Planform::rectangular;
-      const auto* root = noted("root_m");
-      const char* keys[] = {"span_m",        "area_m2",      "strips",
-                            "incidence_deg", "dihedral_deg", "mirror"};
-      for (const char* k : keys)
-        if (!noted(k))
-          throw InputError(planform->second, fmt::format("{}: planform: expected {} with it, "
-                                                         "found none",
-                                                         avl_annotation_tag, k));
-      if (!root)
-        throw InputError(planform->second, fmt::format("{}: planform: expected root_m=X,Y,Z "
-                                                       "with it, found none",
-                                                       avl_annotation_tag));
-      double xyz[3];
-      std::string r = root->first;
-      for (int k = 0; k < 3; ++k) {
-        const std::size_t comma = r.find(',');
-        xyz[k] = annotation_number({r.substr(0, comma), root->second}, "root_m");
-        r = comma == std::string::npos ? std::string() : r.substr(comma + 1);
-      }
-      s.root = Vec3(xyz[0], xyz[1], xyz[2]);
-      s.span = annotation_number(*noted("span_m"), "span_m");
-      s.area = annotation_number(*noted("area_m2"), "area_m2");
-      s.strips = static_cast<int>(annotation_number(*noted("strips"), "strips"));
-      s.incidence = annotation_number(*noted("incidence_deg"), "incidence_deg") * units::deg;
-      s.dihedral = annotation_number(*noted("dihedral_deg"), "dihedral_deg") * units::deg;
-      s.mirror = noted("mirror")->first == "true";
-      s.sections.clear();
-      s.lattice_chordwise = 0;
-    }
-    RoleGuess r;
-    double dy = 0.0, dz = 0.0;
-    for (std::size_t k = 0; k + 1 < sections.size(); ++k) {
-      const Vec3 d = sections[k + 1].leading_edge - sections[k].leading_edge;
-      dy += std::abs(d.y());
-      dz += std::abs(d.z());
-      r.area += 0.5 * (sections[k].chord + sections[k + 1].chord) * std::hypot(d.y(), d.z());
-    }
-    r.vertical = dz > dy;
-    for (const SectionSpec& c : sections)
-      r.x += c.leading_edge.x() / static_cast<double>(sections.size());
-    if (const auto* role = noted("role")) {
-      r.role = role->first == "wing"    ? SurfaceRole::wing
-               : role->first == "htail" ? SurfaceRole::htail
-               : role->first == "fin"   ? SurfaceRole::fin
-                                        : SurfaceRole::other;
-      r.noted = true;
-    }
-    roles.push_back(r);
-    spec.surfaces.push_back(std::move(s));
-    components.push_back(component);
-    // YDUPLICATE about another plane than Y = 0: the image as a surface of its own, its
-    // sections mirrored about Y = Ydupl and listed the other way, so that it still runs in +y;
-    // its controls deflect by SgnDup times the original's.
-    if (f.y_duplicate && *f.y_duplicate != 0.0) {
-      SurfaceSpec d = spec.surfaces.back();
-      d.name = item_name(f.name + "-image", surface_names, "surface");
-      d.mirror = false;
-      const double y0 = L * f.y_duplicate.value();
-      std::reverse(d.sections.begin(), d.sections.end());
-      // A segment's strips and spacing belong to its first section: move them one down.
-      for (std::size_t k = 0; k + 1 < d.sections.size(); ++k) {
-        d.sections[k].strips = d.sections[k + 1].strips;
-        d.sections[k].spacing = d.sections[k + 1].spacing;
-      }
-      for (SectionSpec& c : d.sections) {
-        c.leading_edge.y() = 2.0 * y0 - c.leading_edge.y();
-        for (ControlSpec& k : c.controls) {
-          k.gain *= k.mirror_sign;
-          k.hinge_axis.y() = -k.hinge_axis.y();
-          k.hinge_axis = -k.hinge_axis;  // a mirror turns a rotation's sense
-        }
-      }
-      roles.push_back(roles.back());
-      spec.surfaces.push_back(std::move(d));
-      components.push_back(component);
-    }
-  }
-  join_components(spec, components, out.notes);
-  if (cdcl_missing)
+  SurfaceImport in{g, L, base_dir, out, {}, {}, {}, false, false, {}, {}, 0};
+  for (const AvlSurface& f : g.surfaces) import_surface(f, in);
+  join_components(spec, in.components, out.notes);
+  if (in.cdcl_missing)
     out.notes.push_back(
         fmt::format("sections without CDCL take the NACA drag bucket cd = {} + {} "
                     "(cl - cl_i)^2 (AVL would give them no profile drag)",
                     naca_cd0, naca_drag_k));
-  assign_roles(spec, roles);
-
+  assign_roles(spec, in.roles);
   import_masses(g, mass, L, M, out);
   return out;
 }
