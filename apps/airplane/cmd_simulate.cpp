@@ -161,6 +161,10 @@ int run(const Options& o, const CLI::App* cmd) {
                       "{:.6g} s (is the disk full?)",
                       file ? o.output : std::string("stdout"), t));
   });
+  // The lattice's evaluations whose decambering did not converge (this thread's, since fly()
+  // began): said, never passed over (vortex_lattice.hpp, LatticeFailures).
+  const LatticeFailures lattice = lattice_failures();
+  if (lattice.count > 0) fmt::print(stderr, "airplane: simulate: warning: {}\n", describe(lattice));
   // A flight that stopped early, or was interrupted, keeps its complete history up to the
   // stop: every row whole, the file under its final name only once it is all written.
   out.flush();
@@ -190,6 +194,8 @@ int run(const Options& o, const CLI::App* cmd) {
                 {"rows", rows},
                 {"stop", to_string(r.reason)},
                 {"message", r.message},
+                {"lattice_unconverged_evaluations", lattice.count},
+                {"lattice_worst_residual", lattice.residual},
                 {"output", file ? Json(o.output) : Json()},
                 {"final", std::move(final_row)}});
   } else if (file) {

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 #include <vector>
@@ -13,6 +14,7 @@
 #include "airplane/aero/aero.hpp"
 #include "airplane/aero/airframe.hpp"
 #include "airplane/core/error.hpp"
+#include "airplane/core/units.hpp"
 #include "lattice_influence.hpp"
 
 namespace airplane {
@@ -589,12 +591,19 @@ bool solve_in_place(double* J, double* r, Index S) {
 //   alpha_j = alpha_0j + delta_j + cl_j / a_j,
 // and the residual R_j = cl_table(alpha_j) - cl_j. Newton steps on delta_j with
 //   dR/d delta = cl_table'(alpha) (1 - s_j / a_j) + s_j,   s_j = -d cl_j / d delta_j,
-// until max |R| <= 1e-10 or 30 steps. Where the table is its straight line R = 0 at delta = 0
-// and the lattice is the linear one. A deflected flap (controls.hpp) makes the strip's section
-// the table read at alpha + s_f: its zero-lift angle moves by -s_f, so delta starts at -s_f
-// (the linear lattice of the deflected section), the table is read at alpha_j + s_f and its
-// moment gains the flap's dcm (docs/equations.md, "Control surfaces").
-constexpr int max_decamber_iterations = 30;
+// each shortened to at most 0.2 rad on any strip and then halved (up to 8 times) until it
+// lowers sum R_j^2 (a backtracking line search, Dennis & Schnabel, Numerical Methods for
+// Unconstrained Optimization, Sec. 6.3: near the maximum lift cl_table' -> 0 and a full
+// Newton step can cycle between the sides of the table's peak), until max |R| <= 1e-10 or 50
+// steps. Where the table is its straight line R = 0 at delta = 0 and the lattice is the linear
+// one. A deflected flap (controls.hpp) makes the strip's section the table read at
+// alpha + s_f: its zero-lift angle moves by -s_f, so delta starts at -s_f (the linear lattice
+// of the deflected section), the table is read at alpha_j + s_f and its moment gains the
+// flap's dcm (docs/equations.md, "Control surfaces"). A solve that ends above the tolerance
+// has found no flow the sections' tables allow (strips past their maximum lift with no
+// solution near): it is reported as not converged, never used as a result.
+constexpr int max_decamber_iterations = 50;
+constexpr int max_decamber_halvings = 8;
 constexpr double decamber_tolerance = 1e-10;
 constexpr double max_decamber_step = 0.2;  // rad per step
 
@@ -610,82 +619,121 @@ struct StripState {
   const FlapEffect* flap;  // per strip, or nullptr: no flap deflected
 };
 
-int decamber(const VortexLattice& L, const std::vector<AirfoilTable>& airfoils,
-             const Eigen::Matrix<double, 6, 1>& x, const StripState& st) {
+struct Residuals {
+  double worst = 0.0;   // max_j |R_j|
+  double sum_sq = 0.0;  // sum_j R_j^2
+};
+
+// The strips' residuals R_j at their circulations (st.gamma), into st.u; the table's section
+// coefficients at each strip's effective angle into st.cl, st.alpha, st.cd, st.cm.
+Residuals strip_residuals(const VortexLattice& L, const std::vector<AirfoilTable>& airfoils,
+                          const StripState& st) {
+  Residuals out;
+  const std::size_t S = L.strips();
+  for (std::size_t j = 0; j < S; ++j) {
+    const double V = st.V[j];
+    st.cl[j] = V > 0.0 ? 2.0 * st.gamma[j] / (V * L.strip_chord[j]) : 0.0;
+    st.alpha[j] = L.strip_alpha0[j] + st.delta[j] + st.cl[j] / L.strip_slope[j];
+    if (st.flap) st.alpha[j] += st.flap[j].alpha_shift;  // the table's angle
+    const AirfoilCoefficients c = section(airfoils[static_cast<std::size_t>(L.strip_airfoil[j])],
+                                          L.strip_opposed[j], st.alpha[j]);
+    st.cd[j] = c.cd;  // kept for the profile drag and moment at the final alpha
+    st.cm[j] = st.flap ? c.cm + st.flap[j].dcm : c.cm;
+    const double r = c.cl - st.cl[j];
+    out.worst = std::max(out.worst, std::abs(r));
+    out.sum_sq += r * r;
+    st.u[j] = r;  // the residual, for the Newton step
+  }
+  return out;
+}
+
+// The Newton step of all strips' delta together into `step`, from the residuals in st.u:
+// with D_jm = d cl_j / d delta_m = 2 strip_u(j, m) V_m / (V_j c_j) the Jacobian is
+//   dR_j / d delta_m = cl_table'(alpha_j) (I_jm + D_jm / a_j) - D_jm.
+// The matrix (row-major) is the thread's own, grown once (no allocation after the first
+// stalled evaluation). False when the Jacobian is singular.
+bool newton_step(const VortexLattice& L, const std::vector<AirfoilTable>& airfoils,
+                 const StripState& st, double* step) {
+  const Index S = static_cast<Index>(L.strips());
+  thread_local std::vector<double> jacobian;
+  if (jacobian.size() < static_cast<std::size_t>(S * S))
+    jacobian.resize(static_cast<std::size_t>(S * S));
+  double* J = jacobian.data();
+  for (Index j = 0; j < S; ++j) {
+    const std::size_t jj = static_cast<std::size_t>(j);
+    const AirfoilTable& t = airfoils[static_cast<std::size_t>(L.strip_airfoil[jj])];
+    const double h = 1e-3;
+    const double dcl = (section(t, L.strip_opposed[jj], st.alpha[jj] + h).cl -
+                        section(t, L.strip_opposed[jj], st.alpha[jj] - h).cl) /
+                       (2.0 * h);
+    const double a = L.strip_slope[jj];
+    const double k = st.V[jj] > 0.0 ? 2.0 / (st.V[jj] * L.strip_chord[jj]) : 0.0;
+    const double* strip_u = L.strip_u.row(j).data();
+    double* row = J + j * S;
+    for (Index m = 0; m < S; ++m) {
+      const double D = k * strip_u[m] * st.V[m];
+      row[m] = dcl * D / a - D;
+    }
+    row[j] += dcl;
+    step[j] = st.u[jj];
+  }
+  return solve_in_place(J, step, S);
+}
+
+struct Decambering {
+  int iterations = 0;     // Newton steps taken (0: the linear lattice)
+  double residual = 0.0;  // max_j |R_j| at the end
+  bool converged = true;  // residual <= decamber_tolerance
+};
+
+Decambering decamber(const VortexLattice& L, const std::vector<AirfoilTable>& airfoils,
+                     const Eigen::Matrix<double, 6, 1>& x, const StripState& st) {
   const Index S = static_cast<Index>(L.strips());
   Eigen::Map<Eigen::VectorXd> gamma(st.gamma, S);
   const Eigen::Map<const Eigen::VectorXd> u(st.u, S);
-  // Circulations of the linear lattice first (with the flaps' zero-lift shifts).
-  gamma.noalias() = L.strip_x * x;
-  if (st.flap) {
-    for (Index j = 0; j < S; ++j) st.u[j] = st.V[j] * st.delta[j];
-    gamma.noalias() += L.strip_u * u;
-  }
-  bool decambered = false;
-  int it = 0;
-  for (;; ++it) {
-    double worst = 0.0;
-    for (Index j = 0; j < S; ++j) {
-      const std::size_t jj = static_cast<std::size_t>(j);
-      const double V = st.V[jj];
-      st.cl[jj] = V > 0.0 ? 2.0 * st.gamma[jj] / (V * L.strip_chord[jj]) : 0.0;
-      st.alpha[jj] = L.strip_alpha0[jj] + st.delta[jj] + st.cl[jj] / L.strip_slope[jj];
-      if (st.flap) st.alpha[jj] += st.flap[jj].alpha_shift;  // the table's angle
-      const AirfoilCoefficients c = section(airfoils[static_cast<std::size_t>(L.strip_airfoil[jj])],
-                                            L.strip_opposed[jj], st.alpha[jj]);
-      st.cd[jj] = c.cd;  // kept for the profile drag and moment at the final alpha
-      st.cm[jj] = st.flap ? c.cm + st.flap[jj].dcm : c.cm;
-      const double r = c.cl - st.cl[jj];
-      worst = std::max(worst, std::abs(r));
-      st.u[jj] = r;  // the residual, for the step below
-    }
-    if (!(worst > decamber_tolerance) || it == max_decamber_iterations) break;
-    // Newton step on all strips' delta together: with D_jm = d cl_j / d delta_m =
-    // 2 strip_u(j, m) V_m / (V_j c_j) the Jacobian is
-    //   dR_j / d delta_m = cl_table'(alpha_j) (I_jm + D_jm / a_j) - D_jm;
-    // the step is shortened to at most 0.2 rad on any strip. The matrix (row-major) and the
-    // step are the thread's own, grown once (no allocation after the first stalled evaluation).
-    thread_local std::vector<double> jacobian, newton_step;
-    if (jacobian.size() < static_cast<std::size_t>(S * S))
-      jacobian.resize(static_cast<std::size_t>(S * S));
-    if (newton_step.size() < static_cast<std::size_t>(S))
-      newton_step.resize(static_cast<std::size_t>(S));
-    double* J = jacobian.data();
-    for (Index j = 0; j < S; ++j) {
-      const std::size_t jj = static_cast<std::size_t>(j);
-      const AirfoilTable& t = airfoils[static_cast<std::size_t>(L.strip_airfoil[jj])];
-      const double h = 1e-3;
-      const double dcl = (section(t, L.strip_opposed[jj], st.alpha[jj] + h).cl -
-                          section(t, L.strip_opposed[jj], st.alpha[jj] - h).cl) /
-                         (2.0 * h);
-      const double a = L.strip_slope[jj];
-      const double k = st.V[jj] > 0.0 ? 2.0 / (st.V[jj] * L.strip_chord[jj]) : 0.0;
-      const double* strip_u = L.strip_u.row(j).data();
-      double* row = J + j * S;
-      for (Index m = 0; m < S; ++m) {
-        const double D = k * strip_u[m] * st.V[m];
-        row[m] = dcl * D / a - D;
-      }
-      row[j] += dcl;
-    }
-    Eigen::Map<Eigen::VectorXd> step(newton_step.data(), S);
-    step = Eigen::Map<const Eigen::VectorXd>(st.u, S);
-    if (!solve_in_place(J, step.data(), S)) break;
-    const double longest = step.cwiseAbs().maxCoeff();
-    const double scale = longest > max_decamber_step ? max_decamber_step / longest : 1.0;
-    if (!std::isfinite(longest)) break;
-    for (Index j = 0; j < S; ++j) st.delta[j] -= scale * step(j);
-    for (Index j = 0; j < S; ++j) st.u[j] = st.V[j] * st.delta[j];
+  // The circulations at the strips' delta: those of the linear lattice, plus the decambering's.
+  const auto circulations = [&](bool decambered) {
     gamma.noalias() = L.strip_x * x;
+    if (!decambered) return;
+    for (Index j = 0; j < S; ++j) st.u[j] = st.V[j] * st.delta[j];
     gamma.noalias() += L.strip_u * u;
-    decambered = true;
+  };
+  circulations(st.flap != nullptr);  // the linear lattice, with the flaps' zero-lift shifts
+  Residuals r = strip_residuals(L, airfoils, st);
+  Decambering out;
+  thread_local std::vector<double> step_of, delta_of;
+  if (step_of.size() < static_cast<std::size_t>(S)) {
+    step_of.resize(static_cast<std::size_t>(S));
+    delta_of.resize(static_cast<std::size_t>(S));
   }
-  if (!decambered && !st.flap) {
+  double* step = step_of.data();
+  double* start = delta_of.data();
+  while (r.worst > decamber_tolerance && out.iterations < max_decamber_iterations) {
+    if (!newton_step(L, airfoils, st, step)) break;
+    double longest = 0.0;
+    for (Index j = 0; j < S; ++j) longest = std::max(longest, std::abs(step[j]));
+    if (!std::isfinite(longest)) break;
+    ++out.iterations;
+    double lambda = longest > max_decamber_step ? max_decamber_step / longest : 1.0;
+    std::copy(st.delta, st.delta + S, start);
+    for (int halving = 0;; ++halving, lambda *= 0.5) {
+      for (Index j = 0; j < S; ++j) st.delta[j] = start[j] - lambda * step[j];
+      circulations(true);
+      const Residuals next = strip_residuals(L, airfoils, st);
+      if (next.sum_sq < r.sum_sq || halving == max_decamber_halvings) {
+        r = next;
+        break;
+      }
+    }
+  }
+  out.residual = r.worst;
+  out.converged = !(r.worst > decamber_tolerance);
+  if (out.iterations == 0 && !st.flap) {
     for (Index j = 0; j < S; ++j) st.u[j] = 0.0;
-    return 0;
+    return out;
   }
   for (Index j = 0; j < S; ++j) st.u[j] = st.V[j] * st.delta[j];
-  return it;
+  return out;
 }
 
 // One evaluation. The scratch lives on the stack; `solution` (optional) receives the detail.
@@ -709,9 +757,9 @@ void evaluate(const VortexLattice& L, const std::vector<AirfoilTable>& airfoils,
     V[jj] = std::sqrt(uc * uc + un * un);
     delta[jj] = flaps ? -flaps[jj].alpha_shift : 0.0;
   }
-  const int iterations = decamber(L, airfoils, x, st);
+  const Decambering dec = decamber(L, airfoils, x, st);
   // The strips' zero-lift angles are the sections' own (u = 0): the linear lattice.
-  const bool linear = iterations == 0 && !flaps;
+  const bool linear = dec.iterations == 0 && !flaps;
 
   // Kutta-Joukowski on every bound leg: F_k = rho Gamma_k (V_k x l_k) with the local air
   // velocity V_k = -(v_b + omega x r_k) + v_ind,k; of v_ind only the components along t1, t2
@@ -790,8 +838,21 @@ void evaluate(const VortexLattice& L, const std::vector<AirfoilTable>& airfoils,
   }
   F_b = F;
   M_b = M;
+  // A decambering that did not converge (decamber()) is counted on this thread, its worst
+  // kept, so that no trim takes it for a result and a flight that met one says so
+  // (LatticeFailures; aero.hpp, lattice_fault()). Its loads are the last iterate's.
+  if (!dec.converged && dec.residual >= lattice_failures().residual) {
+    LatticeFailures& f = lattice_failures();
+    f.iterations = dec.iterations;
+    f.residual = dec.residual;
+    f.alpha = std::atan2(v_b.z(), v_b.x());
+    f.beta = std::asin(std::clamp(v_b.y() / std::max(v_b.norm(), 1e-300), -1.0, 1.0));
+  }
+  if (!dec.converged) ++lattice_failures().count;
   if (solution) {
-    solution->iterations = iterations;
+    solution->iterations = dec.iterations;
+    solution->decamber_residual = dec.residual;
+    solution->converged = dec.converged;
     for (Index j = 0; j < S; ++j) {
       solution->strip_gamma(j) = gamma[static_cast<std::size_t>(j)];
       solution->strip_cl(j) = cl[static_cast<std::size_t>(j)];
@@ -886,6 +947,40 @@ Wrench vortex_lattice_wrench(const Airframe& airframe, const Vec3& v_b, const Ve
   lattice_wrench(*airframe.lattice, airframe.airfoils, v_b, omega_b, rho, w.F_b, w.M_b,
                  flaps.data());
   return w;
+}
+
+LatticeFailures& lattice_failures() {
+  thread_local LatticeFailures failures;
+  return failures;
+}
+
+std::string describe(const LatticeFailures& f) {
+  if (f.count == 0) return {};
+  return fmt::format(
+      "{} of the vortex lattice did not converge: its decambering (strips past their maximum "
+      "lift) left a section's lift up to {:.3g} off its table after {} steps (tolerance {:.0e}), "
+      "at alpha {:.2f} deg, beta {:.2f} deg; the loads there are its last iterate's, approximate "
+      "(docs/equations.md, 'Decambering')",
+      f.count == 1 ? std::string("an evaluation") : fmt::format("{} evaluations", f.count),
+      f.residual, f.iterations, decamber_tolerance, f.alpha / units::deg, f.beta / units::deg);
+}
+
+std::string lattice_fault(const Airframe& airframe, const Vec3& v_b, const Vec3& omega_b,
+                          double rho, const Controls& controls) {
+  if (!airframe.lattice) return {};
+  const std::vector<FlapEffect> flaps = strip_flaps(airframe, controls);
+  const bool deflected =
+      any_deflected(controls, airframe.controls.size()) && !airframe.control_strips.empty();
+  const LatticeSolution s = lattice_solution(*airframe.lattice, airframe.airfoils, v_b, omega_b,
+                                             rho, deflected ? flaps.data() : nullptr);
+  if (s.converged) return {};
+  LatticeFailures f;
+  f.count = 1;
+  f.iterations = s.iterations;
+  f.residual = s.decamber_residual;
+  f.alpha = std::atan2(v_b.z(), v_b.x());
+  f.beta = std::asin(std::clamp(v_b.y() / std::max(v_b.norm(), 1e-300), -1.0, 1.0));
+  return describe(f);
 }
 
 }  // namespace airplane

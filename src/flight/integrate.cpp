@@ -7,6 +7,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "airplane/aero/aero.hpp"
 #include "airplane/core/error.hpp"
 #include "airplane/flight/inputs.hpp"
 #include "airplane/model/atmosphere.hpp"
@@ -384,12 +385,23 @@ void validate(const FlightOptions& o) {
     throw InputError(fmt::format("atol: expected a finite number > 0, found {}", o.tolerance.atol));
 }
 
+namespace {
+// The vortex lattice's account, when a flight's state went non-finite or its step collapsed
+// after evaluations, at a step or a stage of one, whose decambering did not converge
+// (vortex_lattice.hpp, LatticeFailures): the likely cause.
+std::string lattice_cause() {
+  const std::string text = describe(lattice_failures());
+  return text.empty() ? text : ": " + text;
+}
+}  // namespace
+
 FlightResult fly(const Airframe& af, const State& x0, const FlightOptions& o,
                  const Observer& observe) {
   if (!af.no_mass.empty()) throw InputError("cannot fly: " + af.no_mass);
   validate(o);
   FlightResult r;
   r.state = x0;
+  lattice_failures() = {};
   if (auto bad = check_envelope(af, x0, 0.0, o)) {
     r.reason = bad->reason;
     r.message = bad->message;
@@ -406,6 +418,8 @@ FlightResult fly(const Airframe& af, const State& x0, const FlightOptions& o,
   const auto end = [&](StopReason reason, std::string message) {
     r.reason = reason;
     r.message = std::move(message);
+    if (reason == StopReason::non_finite || reason == StopReason::step_collapsed)
+      r.message += lattice_cause();
     if (!emitted) emit();
     return r;
   };
@@ -432,8 +446,10 @@ FlightResult fly(const Airframe& af, const State& x0, const FlightOptions& o,
   };
   const auto cancelled = [&] { return o.cancel && o.cancel->load(std::memory_order_relaxed); };
   const auto cancel_message = [&] { return fmt::format("cancelled at t = {:.10g} s", r.t); };
-  const auto atmosphere_message = [&](const OutsideAtmosphere& e) {
-    return fmt::format("at t = {:.10g} s a step left the atmosphere model: {}", r.t, e.what());
+  // A step that left the atmosphere model.
+  const auto atmosphere_stop = [&](const OutsideAtmosphere& e) {
+    return end(StopReason::atmosphere,
+               fmt::format("at t = {:.10g} s a step left the atmosphere model: {}", r.t, e.what()));
   };
 
   // With pilot inputs, the environment of every stage holds the scheduled controls, and every
@@ -469,7 +485,7 @@ FlightResult fly(const Airframe& af, const State& x0, const FlightOptions& o,
     try {
       k1 = first_slope();
     } catch (const OutsideAtmosphere& e) {
-      return end(StopReason::atmosphere, atmosphere_message(e));
+      return atmosphere_stop(e);
     }
     r.evaluations += 1;
     while (k <= outputs) {
@@ -496,7 +512,7 @@ FlightResult fly(const Airframe& af, const State& x0, const FlightOptions& o,
           s = attempt_dopri5(af, y, k1, h_try, o.tolerance, ConstantEnvironment{o.environment});
         }
       } catch (const OutsideAtmosphere& e) {
-        return end(StopReason::atmosphere, atmosphere_message(e));
+        return atmosphere_stop(e);
       }
       r.evaluations += 6;
       if (!s.step.accepted) {
@@ -529,7 +545,7 @@ FlightResult fly(const Airframe& af, const State& x0, const FlightOptions& o,
         try {
           k1 = first_slope();
         } catch (const OutsideAtmosphere& e) {
-          return end(StopReason::atmosphere, atmosphere_message(e));
+          return atmosphere_stop(e);
         }
         r.evaluations += 1;
       }
@@ -561,7 +577,7 @@ FlightResult fly(const Airframe& af, const State& x0, const FlightOptions& o,
     try {
       next = fixed_step(t1);
     } catch (const OutsideAtmosphere& e) {
-      end(StopReason::atmosphere, atmosphere_message(e));
+      atmosphere_stop(e);
       return false;
     }
     r.evaluations += (o.method == Method::rk4) ? 4 : 1;

@@ -43,7 +43,12 @@ double cm_of(const Airframe& af, double alpha) {
 }
 
 // Why a glide's state does not balance, from what it is made of.
-std::string glide_imbalance_cause(const TrimResult& t, const Wrench& total) {
+std::string glide_imbalance_cause(const Airframe& af, const TrimResult& t, const Wrench& total,
+                                  const Environment& env) {
+  if (const std::string fault =
+          lattice_fault(af, t.state.v_b, t.state.omega_b, t.density, env.controls);
+      !fault.empty())
+    return fault;
   if (!total.F_b.allFinite() || !total.M_b.allFinite() || !std::isfinite(t.q))
     return "the forces or moments there are not finite (a panel or a mass at an absurd "
            "distance, or a surface of absurd size?)";
@@ -126,10 +131,28 @@ TrimResult trim_straight(const Airframe& af, double altitude_m, const Environmen
   std::vector<double> cm(static_cast<std::size_t>(n) + 1);
   const auto cm_at = [&](int i) -> double& { return cm[static_cast<std::size_t>(i)]; };
   cm_at(mid) = cm_of(af, grid(mid));
-  double cm_min = cm_at(mid), cm_max = cm_at(mid);
+  // The range of the finite Cm scanned (min > max: none was finite).
+  double cm_min = std::numeric_limits<double>::infinity(), cm_max = -cm_min;
+  const auto span_cm = [&](double c) {
+    if (!std::isfinite(c)) return;
+    cm_min = std::min(cm_min, c);
+    cm_max = std::max(cm_max, c);
+  };
+  span_cm(cm_at(mid));
+  // The angles where the aerodynamics give no finite Cm (loads that overflow): no root is
+  // sought there.
+  int unsolved = 0;
+  double unsolved_lo = 0.0, unsolved_hi = 0.0;
+  const auto note_unsolved = [&](int i) {
+    if (std::isfinite(cm_at(i))) return;
+    unsolved_lo = unsolved++ ? std::min(unsolved_lo, grid(i)) : grid(i);
+    unsolved_hi = unsolved > 1 ? std::max(unsolved_hi, grid(i)) : grid(i);
+  };
+  note_unsolved(mid);
   // The step [grid(i - 1), grid(i)], its ends' Cm known.
   const auto scan_step = [&](int i) {
     const double a0 = grid(i - 1), a1 = grid(i), c0 = cm_at(i - 1), c1 = cm_at(i);
+    if (!std::isfinite(c0) || !std::isfinite(c1)) return;
     if ((c0 > 0.0) != (c1 > 0.0)) {
       const double a = find_root([&](double x) { return cm_of(af, x); }, a0, a1, c0, c1);
       roots.push_back({a, c1 < c0, lift_drag(unit_q_wrench(af, a).F_b, a).L});
@@ -150,14 +173,14 @@ TrimResult trim_straight(const Airframe& af, double altitude_m, const Environmen
     if (right < n && (next_right <= next_left || left == 0)) {
       ++right;
       cm_at(right) = cm_of(af, grid(right));
-      cm_min = std::min(cm_min, cm_at(right));
-      cm_max = std::max(cm_max, cm_at(right));
+      span_cm(cm_at(right));
+      note_unsolved(right);
       scan_step(right);
     } else {
       --left;
       cm_at(left) = cm_of(af, grid(left));
-      cm_min = std::min(cm_min, cm_at(left));
-      cm_max = std::max(cm_max, cm_at(left));
+      span_cm(cm_at(left));
+      note_unsolved(left);
       scan_step(left + 1);
     }
   }
@@ -168,13 +191,28 @@ TrimResult trim_straight(const Airframe& af, double altitude_m, const Environmen
   for (const Root& r : roots)
     if (r.stable && r.lift > 0.0 && (!best || std::abs(r.alpha) < std::abs(best->alpha))) best = &r;
   if (!best) {
+    const std::string lattice =
+        unsolved == 0 ? std::string()
+                      : fmt::format(
+                            "; and at {} of the angles scanned, from {:.2f} to {:.2f} deg, "
+                            "the pitching moment is not finite, so no glide there can be "
+                            "found",
+                            unsolved, unsolved_lo / deg, unsolved_hi / deg);
+    if (roots.empty() && unsolved > 0)
+      throw RuntimeFailure(fmt::format(
+          "cannot trim: no glide found: at {} of the {} angles of attack scanned, from {:.2f} to "
+          "{:.2f} deg, the pitching moment is not finite (a panel or a mass at an absurd "
+          "distance, or a surface of absurd size?), and between the others it does not change "
+          "sign",
+          unsolved, n + 1, unsolved_lo / deg, unsolved_hi / deg));
     if (roots.empty())
       throw RuntimeFailure(fmt::format(
           "cannot trim: the pitching moment never vanishes between -89 and 89 deg of angle of "
-          "attack (Cm from {:.4g} to {:.4g}); it is always {}: {}",
+          "attack (Cm from {:.4g} to {:.4g}); it is always {}: {}{}",
           cm_min, cm_max, cm_max < 0 ? "nose-down" : "nose-up",
           cm_max < 0 ? "the CG is too far forward for the tail to balance"
-                     : "the CG is too far aft (or the tail too small) to balance"));
+                     : "the CG is too far aft (or the tail too small) to balance",
+          lattice));
     std::string list;
     bool any_stable = false;
     for (const Root& r : roots) {
@@ -184,13 +222,14 @@ TrimResult trim_straight(const Airframe& af, double altitude_m, const Environmen
     }
     throw RuntimeFailure(fmt::format(
         "cannot trim: no statically stable glide with positive lift; the pitching moment "
-        "vanishes at {}: {}",
+        "vanishes at {}: {}{}",
         list,
         any_stable ? "where the airframe is stable in pitch it has negative lift, so it could "
                      "only glide inverted (the CG is too far forward for the tail to hold the "
                      "nose up)"
                    : "dCm/dalpha > 0 at every equilibrium, so the CG lies aft of the neutral "
-                     "point (the CG is too far aft)"));
+                     "point (the CG is too far aft)",
+        lattice));
   }
   TrimResult t;
   t.altitude = altitude_m;
@@ -250,7 +289,12 @@ TrimResult trim_straight(const Airframe& af, double altitude_m, const Environmen
         "cannot trim: the glide found at alpha {:.6g} deg does not balance: the residual is {:.3g} "
         "(tolerance {:.0e}; |sum F| / W = {:.3g}, |sum M| / (W S_ref/b_ref) = {:.3g}): {}",
         t.alpha / deg, t.residual, trim_tolerance, total.F_b.norm() / W,
-        total.M_b.norm() / (W * moment_length(af)), glide_imbalance_cause(t, total)));
+        total.M_b.norm() / (W * moment_length(af)), glide_imbalance_cause(af, t, total, e)));
+  if (const std::string fault =
+          lattice_fault(af, t.state.v_b, t.state.omega_b, t.density, e.controls);
+      !fault.empty())
+    throw RuntimeFailure(
+        fmt::format("cannot trim: the glide found at alpha {:.6g} deg: {}", t.alpha / deg, fault));
   return t;
 }
 }  // namespace
@@ -776,9 +820,18 @@ void explain_failure(const Problem& pr, const Params& p, const TrimTarget& targe
   const Airframe& af = pr.af;
   // Stalled flapped strips first: they make both the non-convergence and an asymmetric
   // solution of a symmetric airframe.
-  const bool failed = worst > trim_tolerance || (!turning && lateral > trim_tolerance);
+  const bool failed = !(worst <= trim_tolerance) || (!turning && !(lateral <= trim_tolerance));
+  const State x = pr.state(p);
+  // A lattice that found no flow at the last iterate (its loads NaN): that is why.
+  if (const std::string fault =
+          failed ? lattice_fault(af, x.v_b, x.omega_b, pr.rho, pr.controls(p)) : std::string();
+      !fault.empty())
+    throw RuntimeFailure(fmt::format(
+        "no trim at {}: stall: {}; Newton's method found no steady flight (residual {:.3g} after "
+        "{} iterations)",
+        describe(target), fault, worst, iterations));
   const std::string flaps_stalled =
-      failed ? stalled_flaps(af, pr.state(p), pr.controls(p), pr.rho) : std::string();
+      failed ? stalled_flaps(af, x, pr.controls(p), pr.rho) : std::string();
   if (!flaps_stalled.empty())
     throw RuntimeFailure(fmt::format(
         "no trim at {}: {}Newton's method found no steady flight (residual {:.3g} after {} "
@@ -955,9 +1008,21 @@ SteadyTrim trim(const Airframe& af, const TrimTarget& target, const Environment&
     throw RuntimeFailure(
         fmt::format("no trim at {}: it would need {:.4g} m/s, not subsonic", describe(target), V));
 
-  // Stall: the lift must still grow with alpha at the trim (controls and rates held).
+  // Stall: the lift must still grow with alpha at the trim (controls and rates held), and no
+  // deflected control's strips may be past their section's peak: there the lattice's
+  // decambering has more than one solution (stalled_flaps()), and which one Newton's method
+  // settles on is an accident of its path, not a flight to report.
   TrimResult& t = out.flight;
   static_slopes(pr, p, target, q, t);
+  if (const std::string stalled = stalled_flaps(af, x, pr.controls(p), pr.rho); !stalled.empty())
+    throw RuntimeFailure(fmt::format(
+        "no trim at {}: stall: {}the balance found (alpha {:.2f} deg) is one of several the "
+        "stalled strips allow, not a steady flight to trust",
+        describe(target), stalled, p[p_alpha] / deg));
+  // A balance of loads whose decambering did not converge is no trim.
+  if (const std::string fault = lattice_fault(af, x.v_b, x.omega_b, pr.rho, pr.controls(p));
+      !fault.empty())
+    throw RuntimeFailure(fmt::format("no trim at {}: stall: {}", describe(target), fault));
 
   // The trim's flight.
   const Vec3 DYL = pr.wind_forces(p, x);

@@ -224,16 +224,17 @@ leading_edge_ft = [-3.833''', 1)
 
 
 def test_a_flap_trim_past_the_flapped_sections_stall_says_so():
-    # 30 deg of flap at 55 kt: no steady flight in either build. (At 20 deg a converged trim
-    # exists, alpha 15.7 deg, elevator -26.8 deg, with flapped strips past their peak: the
-    # sanitized build's Newton path finds it, the release build's misses it and says stall.
-    # That a converged trim with stalled flapped strips is accepted is a defect of its own,
-    # recorded for the next stop; this test is about the failure's message.)
-    p = run("trim", SINGLE, "--cas-kt", "55", "--level", "--control", "flap=30", check=False)
-    assert p.returncode == 1
-    # Past the stall: either the flapped strips' check or the trim's own lift-curve check says
-    # so (which fires first depends on the lattice), never "not symmetric".
-    assert "stall" in p.stderr and "not symmetric" not in p.stderr
+    # 20 and 30 deg of flap at 55 kt: no steady flight to report. At 20 deg a balance exists
+    # (alpha 15.7 deg, elevator -26.8 deg) with flapped strips past their table's peak, one of
+    # several the stalled strips allow: the sanitized build's Newton path found it, the
+    # release build's did not. The trim refuses it in every build, saying why.
+    for flap in ["20", "30"]:
+        p = run("trim", SINGLE, "--cas-kt", "55", "--level", "--control", f"flap={flap}",
+                check=False)
+        assert p.returncode == 1, flap
+        # Past the stall: the flapped strips' check, the lattice's or the trim's own lift-curve
+        # check says so (which fires first depends on the lattice), never "not symmetric".
+        assert "stall" in p.stderr and "not symmetric" not in p.stderr, (flap, p.stderr)
     # Less flap trims, level and symmetric. (At 60 kt the lattice with camber in the normals
     # trims the clean wing at alpha 12 deg: 10 deg of flap, tau delta = 6.6 deg, puts the
     # flapped strips past the table's peak, and the check above says so; 5 deg trims.)

@@ -79,7 +79,10 @@ def test_a_full_stdout_is_a_failure_with_a_message(args):
 def test_a_glide_that_does_not_balance_is_a_failure_with_its_residual():
     r = run("trim", "--aero", "vortex-lattice", "--dihedral-deg", "89.9", "--json")
     assert r.returncode == 1, r.stdout + r.stderr
-    assert "residual" in r.stderr and "tolerance" in r.stderr
+    # It said the residual; with the decambering's non-convergence reported (its loads NaN,
+    # never a result) the lattice says it finds no flow at the angles scanned.
+    assert ("residual" in r.stderr and "tolerance" in r.stderr) or "finds no flow" in r.stderr
+    assert "nan" not in r.stderr.replace("Decambering", "")
     assert r.stdout == ""
 
 
@@ -125,16 +128,18 @@ def test_an_absurd_size_is_refused_by_the_model_format_limits(edit):
 # ---- 5. dopri5's step collapse ------------------------------------------------------------
 
 def test_dopri5_crawl_ends_as_a_collapse(tmp_path):
-    """It flew 0.14 s in 100 s, its steps held near 8e-6 s by a derivative that is not smooth
-    (the stalled lattice). The crawl check now ends it, the history up to then kept."""
+    """It flew 0.14 s in 100 s, its steps held near 8e-6 s by a derivative that is not smooth:
+    the stalled lattice's decambering, not converged, used as if it were. That is now reported
+    (its loads NaN): the flight ends at once, saying that the lattice finds no flow there, the
+    history up to then kept. The crawl check itself: Integrators.ACollapsedAdaptiveStep*."""
     out = tmp_path / "f.csv"
     r = run("simulate", "--sideslip-deg", "89.9", "--aero", "vortex-lattice", "--integrator",
             "dopri5", "--duration", "2", "-o", out, timeout=300)
     assert r.returncode == 1, r.stderr
-    assert "step size collapsed" in r.stderr, r.stderr
-    assert "--integrator rk4" in r.stderr
+    assert "finds no flow" in r.stderr or "step size collapsed" in r.stderr, r.stderr
+    assert r.stderr.count("finds no flow") <= 1, r.stderr
     rows = out.read_text().splitlines()
-    assert len(rows) > 2 and float(rows[-1].split(",")[0]) < 2.0
+    assert len(rows) >= 2 and float(rows[-1].split(",")[0]) < 2.0
     # The note's flight on dopri5 is not stiff: it completes.
     ok = run("simulate", "--integrator", "dopri5", "--duration", "20", "-o", tmp_path / "g.csv")
     assert ok.returncode == 0, ok.stderr

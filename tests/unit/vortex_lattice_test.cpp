@@ -348,3 +348,49 @@ TEST(VortexLattice, DecamberingFollowsTheTableThroughStall) {
 
 }  // namespace
 }  // namespace airplane
+
+namespace airplane {
+namespace {
+
+// Near the sections' maximum lift the decambering's Newton step could cycle between the sides
+// of the table's peak (cessna150-controls at alpha 15.3 deg: the residual alternated between
+// 0.016 and 0.022 for 30 steps); the line search makes it converge there. Wherever it does not
+// converge, the solution says so, lattice_fault() says why and the thread's LatticeFailures
+// count it; wherever it does, every strip's lift is its table's.
+TEST(VortexLattice, DecamberingConvergesThroughTheStallOrSaysItDidNot) {
+  AirframeSpec spec = test::bundled("cessna150-controls");
+  spec.aerodynamics = AeroModel::vortex_lattice;
+  const Airframe af = compile(spec);
+  const VortexLattice& L = *af.lattice;
+  int converged = 0, failed = 0;
+  lattice_failures() = {};
+  for (double deg = 10.0; deg <= 40.0; deg += 0.25) {
+    const double a = deg * pi / 180.0;
+    const Vec3 v(30.0 * std::cos(a), 0.0, 30.0 * std::sin(a));
+    const LatticeSolution s = lattice_solution(L, af.airfoils, v, Vec3::Zero(), 1.2);
+    const std::string fault = lattice_fault(af, v, Vec3::Zero(), 1.2, Controls{});
+    if (s.converged) {
+      ++converged;
+      EXPECT_TRUE(s.F_b.allFinite() && s.M_b.allFinite()) << deg;
+      EXPECT_LE(s.decamber_residual, 1e-10) << deg;
+      EXPECT_TRUE(fault.empty()) << deg;
+    } else {
+      ++failed;
+      EXPECT_GT(s.decamber_residual, 1e-10) << deg;
+      EXPECT_NE(fault.find("did not converge"), std::string::npos) << deg << ": " << fault;
+    }
+    if (deg <= 16.0) {
+      EXPECT_TRUE(s.converged) << deg << ": residual " << s.decamber_residual;
+    }
+  }
+  // Both branches are met: deep in the stall (about half the angles here, at 30 m/s) the
+  // decambering does not converge.
+  EXPECT_GT(converged, 0);
+  EXPECT_GT(failed, 0);
+  // Each failed angle counted twice (the solution and lattice_fault()'s), the worst kept.
+  EXPECT_EQ(lattice_failures().count, 2 * failed);
+  EXPECT_GT(lattice_failures().residual, 1e-10);
+}
+
+}  // namespace
+}  // namespace airplane

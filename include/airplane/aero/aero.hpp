@@ -12,6 +12,8 @@
 /// control surface shifts its panels' angle of attack in the table and adds to their section
 /// moment (controls.hpp; docs/equations.md, "Control surfaces").
 
+#include <string>
+
 #include "airplane/aero/airframe.hpp"
 #include "airplane/aero/vortex_lattice.hpp"
 #include "airplane/core/math.hpp"
@@ -51,6 +53,13 @@ std::vector<FlapEffect> strip_flaps(const Airframe& airframe, const Controls& co
 /// @param controls the control deflections
 Wrench vortex_lattice_wrench(const Airframe& airframe, const Vec3& v_b, const Vec3& omega_b,
                              double rho, const Controls& controls);
+
+/// Why the vortex lattice of `airframe` gives no converged loads at this flight state: its
+/// decambering found no flow the sections' tables allow (vortex_lattice_wrench() gives the
+/// last iterate's there). Empty when it converges, and for an airframe without a lattice.
+/// Allocates: for messages.
+std::string lattice_fault(const Airframe& airframe, const Vec3& v_b, const Vec3& omega_b,
+                          double rho, const Controls& controls);
 
 /// The aerodynamic force and moment of `airframe` by the stage compile() chose for it
 /// (airframe.aero): the sum of its panel loads (strip theory), or its vortex lattice's

@@ -21,6 +21,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <string>
 #include <vector>
 
 #include "airplane/aero/controls.hpp"
@@ -170,13 +171,30 @@ struct LatticeSolution {
   Eigen::VectorXd strip_alpha;     ///< per strip, effective angle of attack, rad
   Eigen::VectorXd strip_decamber;  ///< per strip, decambering angle delta, rad
   int iterations = 0;              ///< decambering iterations taken (0: the linear lattice)
-  Vec3 F_b = Vec3::Zero();         ///< N, body axes
-  Vec3 M_b = Vec3::Zero();         ///< N m, about the CG
+  double decamber_residual = 0.0;  ///< max |cl_table - cl_lattice| over the strips at the end
+  /// Whether the decambering converged; when not, F_b and M_b are its last iterate's.
+  bool converged = true;
+  Vec3 F_b = Vec3::Zero();  ///< N, body axes
+  Vec3 M_b = Vec3::Zero();  ///< N m, about the CG
   /// Induced drag from the Trefftz plane (far-wake normal velocity of the trailing legs), N.
   double trefftz_drag = 0.0;
   /// Force and moment of each surface (N, N m about the CG), in the order of the surfaces.
   std::vector<Vec3> surface_F_b, surface_M_b;
 };
+
+/// The evaluations on this thread whose decambering did not converge (their loads the last
+/// iterate's) since the record was last cleared, and the worst of them: for the messages of a
+/// flight that met one (a flight clears it when it starts). Like errno, one per thread.
+struct LatticeFailures {
+  long long count = 0;    ///< evaluations whose decambering did not converge
+  int iterations = 0;     ///< the worst one's decambering steps
+  double residual = 0.0;  ///< its max |cl_table - cl_lattice|
+  double alpha = 0.0;     ///< its flow's angle of attack atan2(w, u), rad
+  double beta = 0.0;      ///< and sideslip asin(v / |v|), rad
+};
+LatticeFailures& lattice_failures();
+/// What a LatticeFailures says, in a sentence (empty when its count is 0).
+std::string describe(const LatticeFailures& failures);
 
 /// The lattice's force and moment about the CG, body axes (N, N m), and nothing else: the
 /// evaluation of the hot loop, which allocates nothing.
