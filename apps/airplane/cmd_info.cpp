@@ -198,6 +198,16 @@ int run(const ModelOptions& o) {
         k == 0 ? "thrust" : "", t.name, p.x(), p.y(), p.z(), t.e_b.x(), t.e_b.y(), t.e_b.z(),
         t.static_thrust / u::lbf, t.zero_thrust_speed / u::kt);
   }
+  // The bodies (aero/body.hpp): slender-body loads, crossflow and friction drag.
+  for (std::size_t k = 0; k < af.bodies.size(); ++k) {
+    const Body& b = af.bodies[k];
+    const Vec3 p = (b.r_cg_b.front() + af.cg_datum) / u::ft;
+    fmt::print(
+        "  {:<17} {}: nose at x {:.3f}, y {:.3f}, z {:.3f} ft, {:.2f} ft long, fineness {:.2f}, "
+        "wetted area {:.1f} ft^2\n",
+        k == 0 ? "body" : "", b.name, p.x(), p.y(), p.z(), b.length / u::ft, b.fineness,
+        b.wetted_area / u::ft2);
+  }
   // Parasite drag: the profile drag area at the CG and the drag items (aero/profile_drag.hpp).
   if (af.profile_drag_area > 0.0)
     fmt::print("  {:<17} {:.3f} ft^2 along the flight path at the CG (D = q f)\n", "profile drag",

@@ -128,10 +128,13 @@ inline const std::vector<NumberKey>& number_keys() {
       // (model_file.cpp's read_drag()).
       {drag, "position", vector, Dimension::length, coordinate, SpecField::position},
       {drag, "area", quantity, Dimension::area, area0, SpecField::area},
+      {body, "nose", vector, Dimension::length, coordinate, SpecField::nose},
+      {body, "length", quantity, Dimension::length, length, SpecField::length},
       {model, "reference_area", quantity, Dimension::area, positive(), SpecField::reference_area},
       {model, "reference_chord", quantity, Dimension::length, positive(),
        SpecField::reference_chord},
       {model, "reference_span", quantity, Dimension::length, positive(), SpecField::reference_span},
+      {model, "profile_drag_area", quantity, Dimension::area, area0, SpecField::profile_drag_area},
       {environment, "gravity", quantity, Dimension::acceleration, positive(), SpecField::gravity},
       {environment, "density", quantity, Dimension::density, positive(), SpecField::density},
   };
@@ -168,6 +171,8 @@ inline std::vector<std::string> other_keys(SpecSection section) {
       return {"name", "direction"};
     case SpecSection::drag:
       return {"name", "cd", "reference_area"};
+    case SpecSection::body:
+      return {"name", "bfil", "station", "radius", "width", "height", "center_z"};
     case SpecSection::model:
       return {"name", "description", "aerodynamics"};
     case SpecSection::environment:

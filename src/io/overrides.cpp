@@ -52,13 +52,14 @@ OverrideKey split_key(const Override& o) {
   k.item = o.key.substr(d1 + 1, d2 - d1 - 1);
   k.key = o.key.substr(d2 + 1);
   bool known = false;
-  for (SpecSection s : {SpecSection::airfoil, SpecSection::mass, SpecSection::surface,
-                        SpecSection::panel, SpecSection::thrust, SpecSection::drag})
+  for (SpecSection s :
+       {SpecSection::airfoil, SpecSection::mass, SpecSection::surface, SpecSection::panel,
+        SpecSection::thrust, SpecSection::drag, SpecSection::body})
     if (k.section_name == to_string(s)) k.section = s, known = true;
   if (!known)
     throw bad(
         fmt::format("unknown section '{}' (expected airfoil, mass, surface, panel, thrust, "
-                    "drag, model or environment)",
+                    "drag, body, model or environment)",
                     k.section_name));
   if (const auto lb = k.key.find('['); lb != std::string::npos) {
     const auto rb = k.key.find(']', lb);
@@ -98,6 +99,9 @@ std::vector<std::string> item_names(const AirframeSpec& spec, SpecSection sectio
       break;
     case SpecSection::drag:
       add(spec.drags);
+      break;
+    case SpecSection::body:
+      add(spec.bodies);
       break;
     case SpecSection::model:
     case SpecSection::environment:

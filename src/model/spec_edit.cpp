@@ -31,6 +31,8 @@ const char* to_string(SpecSection s) {
       return "thrust";
     case SpecSection::drag:
       return "drag";
+    case SpecSection::body:
+      return "body";
     case SpecSection::model:
       return "model";
     case SpecSection::environment:
@@ -97,6 +99,12 @@ const char* to_string(SpecField f) {
       return "reference_chord";
     case SpecField::reference_span:
       return "reference_span";
+    case SpecField::profile_drag_area:
+      return "profile_drag_area";
+    case SpecField::nose:
+      return "nose";
+    case SpecField::length:
+      return "length";
     case SpecField::gravity:
       return "gravity";
     case SpecField::density:
@@ -379,6 +387,24 @@ void apply_drag(DragSpec& d, const SpecEdit& e) {
   }
 }
 
+// A body's nose point moves the whole body; its length scales every station (the
+// cross-sections and their centre line kept, so the body stretches along its axis).
+void apply_body(BodySpec& b, const SpecEdit& e) {
+  switch (e.field) {
+    case SpecField::nose:
+      element(b.nose, e) = e.value;
+      return;
+    case SpecField::length: {
+      const double old = b.length;
+      scalar(b.length, e) = e.value;
+      for (double& x : b.stations) x *= e.value / old;
+      return;
+    }
+    default:
+      not_a_number(e, "not a field of a body");
+  }
+}
+
 // The model's reference quantities and its environment: optional numbers, set by the edit.
 void apply_model(AirframeSpec& spec, const SpecEdit& e) {
   if (e.component != -1) not_a_number(e, "not a vector or list");
@@ -391,6 +417,9 @@ void apply_model(AirframeSpec& spec, const SpecEdit& e) {
       return;
     case SpecField::reference_span:
       spec.reference.span = e.value;
+      return;
+    case SpecField::profile_drag_area:
+      spec.profile_drag_area = e.value;
       return;
     default:
       not_a_number(e, "not a field of [model]");
@@ -435,6 +464,9 @@ void apply(AirframeSpec& spec, const SpecEdit& e) {
       return;
     case SpecSection::drag:
       apply_drag(item_of(spec.drags, e), e);
+      return;
+    case SpecSection::body:
+      apply_body(item_of(spec.bodies, e), e);
       return;
     case SpecSection::model:
       apply_model(spec, e);
@@ -514,6 +546,11 @@ double spec_value(const AirframeSpec& spec, const SpecEdit& e) {
       if (e.field == SpecField::area) return spec.drags[e.item].area;
       if (e.field == SpecField::position)
         return component_of(spec.drags[e.item].position, e.component);
+      return NAN;
+    case SpecSection::body:
+      if (!in(spec.bodies)) return NAN;
+      if (e.field == SpecField::length) return spec.bodies[e.item].length;
+      if (e.field == SpecField::nose) return component_of(spec.bodies[e.item].nose, e.component);
       return NAN;
     default:
       return NAN;

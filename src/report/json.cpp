@@ -572,11 +572,21 @@ Json info_json(const Airframe& af) {
                     {"position_ft", to_json(Vec3((d.r_cg_b + af.cg_datum) / u::ft))},
                     {"from_cg_ft", to_json(Vec3(d.r_cg_b / u::ft))},
                     {"area_ft2", d.area / u::ft2}});
+  // The bodies (aero/body.hpp): where each starts, its size and what its loads are made from.
+  Json bodies = Json::array();
+  for (const Body& b : af.bodies)
+    bodies.push_back({{"name", b.name},
+                      {"nose_ft", to_json(Vec3((b.r_cg_b.front() + af.cg_datum) / u::ft))},
+                      {"length_ft", b.length / u::ft},
+                      {"fineness", b.fineness},
+                      {"volume_ft3", b.volume / (u::ft2 * u::ft)},
+                      {"wetted_area_ft2", b.wetted_area / u::ft2}});
   Json info = {{"model", af.name},
                {"file", af.source},
                {"controls", controls},
                {"thrust", std::move(thrust)},
                {"drag", std::move(drag)},
+               {"bodies", std::move(bodies)},
                {"profile_drag_area_ft2", af.profile_drag_area / u::ft2},
                {"weight_lb", af.mass / u::lb},
                {"mass_kg", af.mass},

@@ -9,7 +9,7 @@ import pytest
 
 from pathlib import Path
 
-from test_cli import MODELS, run_json
+from test_cli import MODELS, run, run_json
 
 # name, published weight lb, published flight condition: CAS kt, altitude ft
 # (Navion: Nelson App. B, sea level, 176 ft/s; Cessna 182: Roskam App. B, 5000 ft,
@@ -77,3 +77,35 @@ def test_the_high_wing_spiral_is_stable_with_its_fuselage(tmp_path):
     # converges, as Roskam's derivative set's does (-0.0178 /s).
     assert spiral["bare"] > 0.0
     assert spiral["body"] < 0.0
+
+
+
+def test_set_reaches_a_body_and_the_model_drag_area():
+    """--set body.NAME.length_ft stretches the body along its axis (every station with it),
+    body.NAME.nose_ft[K] moves it, model.profile_drag_area_ft2 adds a drag area at the CG;
+    a body that does not exist and a length out of range are bad input (exit 2)."""
+    model = MODELS / "navion.toml"
+    args = ("trim", model, "--cas-kt", 100, "--level")
+    trim = run_json(*args)
+    # A longer body has more wetted area: more friction drag, a lower L/D.
+    longer = run_json(*args, "--set", "body.fuselage.length_ft=34")
+    assert longer["lift_to_drag"] < trim["lift_to_drag"]
+    info = run_json("info", model)["bodies"]
+    assert [b["name"] for b in info] == ["fuselage"]
+    assert info[0]["length_ft"] == pytest.approx(27.4)
+    stretched = run_json("info", model, "--set", "body.fuselage.length_ft=34")["bodies"][0]
+    assert stretched["length_ft"] == pytest.approx(34.0)
+    # Stretched along its axis, its sections kept: the volume grows with the length.
+    assert stretched["volume_ft3"] == pytest.approx(info[0]["volume_ft3"] * 34 / 27.4, rel=1e-9)
+    # The body 2 ft further forward: its nose is there, and its destabilising pitching moment
+    # takes more elevator.
+    moved = run_json("info", model, "--set", "body.fuselage.nose_ft[0]=2")["bodies"][0]
+    assert moved["nose_ft"][0] == pytest.approx(info[0]["nose_ft"][0] + 2.0)
+    forward = run_json(*args, "--set", "body.fuselage.nose_ft[0]=2")
+    assert forward["controls_deg"]["elevator"] != trim["controls_deg"]["elevator"]
+    dragged = run_json(*args, "--set", "model.profile_drag_area_ft2=2")
+    assert dragged["lift_to_drag"] < 0.8 * trim["lift_to_drag"]
+    bad = run("trim", model, "--set", "body.nobody.length_ft=30", check=False)
+    assert bad.returncode == 2 and "nobody" in bad.stderr, bad.stderr
+    bad = run("trim", model, "--set", "body.fuselage.length_ft=-1", check=False)
+    assert bad.returncode == 2 and "length" in bad.stderr, bad.stderr

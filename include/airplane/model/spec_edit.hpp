@@ -30,6 +30,7 @@ enum class SpecSection {
   surface_mass,
   thrust,
   drag,
+  body,
   model,
   environment
 };
@@ -48,7 +49,10 @@ enum class SpecSection {
 ///            outwards, by rotating the sections outboard of it, sections.hpp);
 ///   thrust:  position (m, component 0 ... 2), static_thrust (N), zero_thrust_speed (m/s);
 ///   drag:    position (m, component 0 ... 2), area (m^2, the drag area D/q);
-///   model:   reference_area (m^2), reference_chord (m), reference_span (m);
+///   body:    nose (m, component 0 ... 2), length (m: every station scaled with it, keeping
+///            the cross-sections and their centre line);
+///   model:   reference_area (m^2), reference_chord (m), reference_span (m),
+///            profile_drag_area (m^2);
 ///   environment: gravity (m/s^2), density (kg/m^3).
 /// Of a sectioned surface, `dihedral` is the inboard segment's (set_segment_dihedral() of
 /// segment 0) and `incidence` the root section's (every section's incidence moved by the same
@@ -86,6 +90,9 @@ enum class SpecField {
   reference_area,
   reference_chord,
   reference_span,
+  profile_drag_area,
+  nose,
+  length,
   gravity,
   density
 };
