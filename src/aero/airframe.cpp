@@ -281,9 +281,11 @@ std::vector<ControlStretch> control_stretches(const SurfaceSpec& s) {
   }
   // A declaration that no later section repeats has no stretch to cover.
   for (const auto& [name, start] : open) {
-    const bool ends_one = std::any_of(out.begin(), out.end(), [&](const ControlStretch& c) {
-      return c.name == name && c.to == start.first;
-    });
+    // Named by init-captures: clang 14 (the fuzz build) cannot capture a structured binding.
+    const bool ends_one = std::any_of(out.begin(), out.end(),
+                                      [&control = name, at = start.first](const ControlStretch& c) {
+                                        return c.name == control && c.to == at;
+                                      });
     if (!ends_one)
       throw InputError(best(start.second->where, s.where),
                        fmt::format("surface '{}' section {}: control '{}': expected the same "
