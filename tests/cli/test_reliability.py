@@ -57,6 +57,24 @@ def test_absurd_airfoil_ordinate_is_bad_input_at_its_line(tmp_path, y, command):
         not (tmp_path / "out.toml").exists()
 
 
+@pytest.mark.parametrize("y", ["-5e8", "nan"])
+@pytest.mark.parametrize("command", ["info", "trim", "draw", "import"])
+def test_absurd_afile_ordinate_is_bad_input_at_its_line(tmp_path, y, command):
+    """The same camber line read from an AFILE beside the .avl."""
+    text = (AVL / "rect-tail.avl").read_text().replace("NACA\n2412\n", "AFILE\nbad.dat\n", 1)
+    (tmp_path / "w.avl").write_text(text)
+    shutil.copy(AVL / "rect-tail.mass", tmp_path / "w.mass")
+    (tmp_path / "bad.dat").write_text(f"bad\n1.0 0.0\n0.5 {y}\n0.0 0.0\n0.5 -0.02\n1.0 0.0\n")
+    line = text.split("\n").index("AFILE") + 1
+    args = [command, tmp_path / "w.avl"] + (["-o", tmp_path / "out.toml"]
+                                            if command == "import" else [])
+    r = run(*args, timeout=30)
+    assert r.returncode == 2, r.stderr
+    assert re.search(rf"w\.avl:{line}: ", r.stderr), r.stderr
+    assert "expected" in r.stderr
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["bad.dat", "w.avl", "w.mass"]
+
+
 # ---- 2. Every write checked, stdout included ----------------------------------------------
 
 @pytest.mark.skipif(not os.path.exists("/dev/full"), reason="needs /dev/full")
@@ -72,6 +90,21 @@ def test_a_full_stdout_is_a_failure_with_a_message(args):
     assert r.returncode == 1, (args, r.stderr)
     assert "internal error" not in r.stderr
     assert re.search(r"(writ|No space left)", r.stderr), r.stderr
+
+
+def test_an_import_that_cannot_be_written_leaves_nothing(tmp_path):
+    """Issue 23 item 4: an import on a full disk left its NAME-airfoils/ folder and polars.
+    The model file is a link to /dev/full, so the last write fails after the folder of polars
+    was made: the import fails with a message and removes what it made."""
+    shutil.copy(AVL / "rect-tail.avl", tmp_path / "r.avl")
+    shutil.copy(AVL / "rect-tail.mass", tmp_path / "r.mass")
+    out = tmp_path / "out"
+    out.mkdir()
+    (out / "m.toml").symlink_to("/dev/full")
+    r = run("import", tmp_path / "r.avl", "-o", out / "m.toml")
+    assert r.returncode == 1, r.stderr
+    assert "internal error" not in r.stderr and "failed" in r.stderr, r.stderr
+    assert sorted(p.name for p in out.iterdir()) == ["m.toml"], list(out.iterdir())
 
 
 # ---- 3. Trims that are not trims ----------------------------------------------------------
@@ -115,9 +148,13 @@ def test_a_glide_slower_than_the_panels_can_fly_is_a_failure(tmp_path):
 
 
 @pytest.mark.parametrize("edit", ["surface.fin.root_ft[0]=1e40", "surface.fin.root_ft[0]=1e300",
-                                  "surface.wing.span_ft=1e200"])
-def test_an_absurd_size_is_refused_by_the_model_format_limits(edit):
-    r = run("trim", "--set", edit)
+                                  "surface.wing.span_ft=1e200",
+                                  "surface.htail.root_ft[0]=3.3e200"])  # a tail 1e200 m aft
+@pytest.mark.parametrize("command", ["trim", "modes"])
+def test_an_absurd_size_is_refused_by_the_model_format_limits(edit, command):
+    """Item 3 (a trim at exit 0 with residual 0 or inf) and item 7 (modes: "the eigenvalue
+    solver did not converge", an internal error): the edit is bad input at the item."""
+    r = run(command, "--set", edit)
     assert r.returncode == 2, r.stdout + r.stderr
     assert "at most" in r.stderr or "within" in r.stderr, r.stderr
 
