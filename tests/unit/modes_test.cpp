@@ -1,5 +1,10 @@
 #include "airplane/flight/modes.hpp"
 
+#include <gmock/gmock.h>
+
+#include <limits>
+#include <string>
+
 #include "support/test_support.hpp"
 
 namespace airplane::test {
@@ -116,6 +121,25 @@ TEST(Modes, SpiralIsUnstableWithoutDihedralAndStableWithEight) {
       if (m.name != "spiral") {
         EXPECT_TRUE(m.stable) << m.name << " at " << g;
       }
+}
+
+// Issue 23 item 7: a linearisation whose forces overflowed is a run-time failure that says
+// so, never the eigenvalue solver's internal error.
+TEST(Modes, ANonFiniteLinearisationIsARuntimeFailureThatSaysWhy) {
+  for (const double bad :
+       {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
+    HandModel h;
+    h.pair(0, 1, -1.0, 2.0, 1.0);
+    h.lin.A(2, 3) = bad;
+    std::string message;
+    try {
+      (void)find_modes(h.af, h.lin);
+    } catch (const RuntimeFailure& e) {
+      message = e.what();
+    }
+    EXPECT_THAT(message, ::testing::HasSubstr("the linearisation about the trim is not finite"))
+        << bad;
+  }
 }
 
 }  // namespace airplane::test
