@@ -261,6 +261,10 @@ void read_sectioned(Fields& f, const toml::table& t, SurfaceSpec& s) {
                        s.sections.size()));
   s.strips = static_cast<int>(whole(f, surface, "strips", 0));
   s.spacing = spacing_of(f, surface).value_or(1.0);
+  s.spacing_over_span = f.choice("spacing_over", {"segments", "span"}, "segments") == "span";
+  if (s.spacing_over_span && s.strips <= 0)
+    f.fail(*f.node("spacing_over"), "spacing_over",
+           "expected strips (the surface's total) with spacing_over = \"span\", found none");
   // The one-number edits, as --set makes them (spec_edit.hpp).
   const auto incidence =
       f.optional_quantity("incidence", Dimension::angle, check(surface, "incidence"));
@@ -314,10 +318,11 @@ SurfaceSpec read_surface(const toml::table& t, const std::string& file, std::siz
     f.finish();
     return s;
   }
-  if (const toml::node* n = t.get("spacing"))
-    f.fail(*n, "spacing",
-           "expected no spacing on a surface generator (its strips are equal): spacing belongs "
-           "to a surface made of [[surface.section]]");
+  for (const char* key : {"spacing", "spacing_over"})
+    if (const toml::node* n = t.get(key))
+      f.fail(*n, key,
+             "expected no spacing on a surface generator (its strips are equal): spacing belongs "
+             "to a surface made of [[surface.section]]");
   s.root = f.vector("root", Dimension::length);
   s.span = f.quantity("span", Dimension::length, check(surface, "span"));
   s.area = f.quantity("area", Dimension::area, check(surface, "area"));

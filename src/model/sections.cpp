@@ -6,6 +6,9 @@
 #include <cmath>
 #include <numbers>
 #include <numeric>
+#include <optional>
+#include <utility>
+#include <vector>
 
 #include "airplane/core/error.hpp"
 #include "airplane/core/units.hpp"
@@ -84,6 +87,12 @@ void check_sections(const SurfaceSpec& s) {
       throw InputError(
           best(c.where, s.where),
           fmt::format("{}: strips: expected a whole number >= 0, found {}", what, c.strips));
+    if (s.spacing_over_span && (c.strips > 0 || c.spacing))
+      throw InputError(best(c.where, s.where),
+                       fmt::format("{}: expected no strips or spacing of its own with the "
+                                   "surface's spacing_over = \"span\" (one spacing over the "
+                                   "whole span)",
+                                   what));
   }
   for (std::size_t k = 0; k + 1 < s.sections.size(); ++k) segment_dihedral(s, k);
 }
@@ -133,10 +142,84 @@ std::vector<double> segment_spans(const SurfaceSpec& s) {
   return out;
 }
 
+namespace {
+
+// AVL's surface-wide Nspan Sspace (SurfaceSpec::spacing_over_span; avl_doc.txt, "SURFACE"):
+// the strip edges and the control points of one spacing over the whole span, as stations (m
+// from the root along the span), and the edge each section lies on: the edge nearest to it
+// beyond the previous section's, leaving one edge for each later segment (AVL moves the vortex
+// edge nearest to a section onto it).
+struct SpanLayout {
+  std::vector<double> edges;      // m, n + 1 stations
+  std::vector<double> controls;   // m, n stations
+  std::vector<int> section_edge;  // the edge of each section, 0 ... n
+};
+
+SpanLayout span_layout(const SurfaceSpec& s, int total) {
+  const std::vector<double> spans = segment_spans(s);
+  const int m = static_cast<int>(spans.size());
+  const int n = total > 0 ? total : s.strips;
+  if (n < m)
+    throw InputError(s.where, fmt::format("{}: strips: expected at least one strip for each of "
+                                          "the {} segments (spacing_over = \"span\"), found {}",
+                                          owner_of(s), m, n));
+  double length = 0.0;
+  for (double x : spans) length += x;
+  SpanLayout out;
+  for (int i = 0; i <= n; ++i)
+    out.edges.push_back(length * spacing_at(static_cast<double>(i) / n, s.spacing));
+  for (int i = 0; i < n; ++i) out.controls.push_back(length * spacing_at((i + 0.5) / n, s.spacing));
+  out.edges.front() = 0.0;
+  out.edges.back() = length;
+  out.section_edge.assign(static_cast<std::size_t>(m) + 1, n);
+  out.section_edge.front() = 0;
+  double station = 0.0;
+  for (int k = 1; k < m; ++k) {
+    station += spans[static_cast<std::size_t>(k) - 1];
+    const int lo = out.section_edge[static_cast<std::size_t>(k) - 1] + 1, hi = n - (m - k);
+    int best = lo;
+    for (int i = lo; i <= hi; ++i)
+      if (std::abs(out.edges[static_cast<std::size_t>(i)] - station) <
+          std::abs(out.edges[static_cast<std::size_t>(best)] - station))
+        best = i;
+    out.section_edge[static_cast<std::size_t>(k)] = best;
+  }
+  return out;
+}
+
+// Segment k's strip edges (n + 1) and control points (n) as parameters of the segment: its own
+// spacing, or its stretch of the surface-wide layout, mapped linearly onto the segment.
+std::pair<std::vector<double>, std::vector<double>> segment_layout(
+    const SurfaceSpec& s, const std::optional<SpanLayout>& span, std::size_t k, int n) {
+  std::vector<double> edges, controls;
+  if (!span) {
+    const double p = segment_spacing(s, k);
+    edges = spacing_fractions(n, p);
+    for (int j = 0; j < n; ++j) controls.push_back(spacing_at((j + 0.5) / n, p));
+    return {edges, controls};
+  }
+  const std::size_t first = static_cast<std::size_t>(span->section_edge[k]);
+  const double a = span->edges[first], b = span->edges[first + static_cast<std::size_t>(n)];
+  for (std::size_t j = 0; j <= static_cast<std::size_t>(n); ++j)
+    edges.push_back((span->edges[first + j] - a) / (b - a));
+  for (std::size_t j = 0; j < static_cast<std::size_t>(n); ++j)
+    controls.push_back((span->controls[first + j] - a) / (b - a));
+  edges.front() = 0.0;
+  edges.back() = 1.0;
+  return {edges, controls};
+}
+
+}  // namespace
+
 std::vector<int> segment_strips(const SurfaceSpec& s, int total) {
   const std::size_t m = s.sections.size() - 1;
   const std::vector<double> span = segment_spans(s);
   std::vector<int> n(m, 0);
+  if (s.spacing_over_span) {
+    const SpanLayout layout = span_layout(s, total);
+    for (std::size_t k = 0; k < m; ++k) n[k] = layout.section_edge[k + 1] - layout.section_edge[k];
+    return n;
+  }
   std::vector<std::size_t> open;  // segments without a count of their own
   int budget = total > 0 ? total : s.strips;
   for (std::size_t k = 0; k < m; ++k) {
@@ -183,12 +266,13 @@ std::vector<SectionStrip> section_strips(const SurfaceSpec& s, int total) {
   check_sections(s);
   const std::vector<int> counts = segment_strips(s, total);
   const std::vector<double> spans = segment_spans(s);
+  std::optional<SpanLayout> span;
+  if (s.spacing_over_span) span = span_layout(s, total);
   std::vector<SectionStrip> out;
   double station0 = 0.0;  // the segment's root station
   for (std::size_t k = 0; k < counts.size(); ++k) {
     const int n = counts[k];
-    const double p = segment_spacing(s, k);
-    const std::vector<double> edges = spacing_fractions(n, p);
+    const auto [edges, controls] = segment_layout(s, span, k, n);
     for (int j = 0; j < n; ++j) {
       SectionStrip st;
       st.segment = static_cast<int>(k);
@@ -202,7 +286,7 @@ std::vector<SectionStrip> section_strips(const SurfaceSpec& s, int total) {
       const double csum = a.chord + b.chord;
       const double f = csum > 0.0 ? (a.chord + 2.0 * b.chord) / (3.0 * csum) : 0.5;
       st.t_cp = st.t_a + f * (st.t_b - st.t_a);
-      st.t_control = spacing_at((j + 0.5) / n, p);
+      st.t_control = controls[static_cast<std::size_t>(j)];
       const SectionPoint cp = section_point(s, k, st.t_cp);
       st.qc_a = a.quarter_chord;
       st.qc_b = b.quarter_chord;

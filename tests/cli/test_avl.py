@@ -189,6 +189,27 @@ def test_bd_imports_with_its_inertias_as_given_and_flies(tmp_path):
     assert b["alpha_deg"] == pytest.approx(a["alpha_deg"], abs=1e-9)
 
 
+def test_a_surfaces_own_nspan_is_one_spacing_over_its_span(tmp_path):
+    """bd's WING gives Nspan Sspace on its SURFACE line (30 -2.0), its tails per section: the
+    import lays the wing's strips over the whole span (spacing_over = "span", as AVL does) and
+    the export writes them back on the SURFACE line, which imports as it was."""
+    out = tmp_path / "bd.toml"
+    run("import", RUNS / "bd.avl", "-o", out)
+    assert out.read_text().count('spacing_over = "span"') == 1
+    folder = tmp_path / "back"
+    folder.mkdir()
+    run("export", "avl", out, "-o", folder)
+    text = (folder / "bd.avl").read_text()
+    wing = text[text.index("SURFACE\nWING"):]
+    data = [line for line in wing.splitlines()[2:] if not line.startswith("#")][0]
+    assert [float(x) for x in data.split()] == [6, 1.0, 30, -2.0], data
+    again = tmp_path / "again.toml"
+    run("import", folder / "bd.avl", "-o", again)
+    wing = again.read_text().split("[[surface]]")[1]
+    assert 'spacing_over = "span"' in wing and "strips = 30\n" in wing, wing[:400]
+    assert run_json("info", again)["lattice_strips"] == run_json("info", out)["lattice_strips"]
+
+
 def test_supras_two_wing_surfaces_are_one_component(tmp_path):
     out = tmp_path / "supra.toml"
     p = run("import", RUNS / "supra.avl", "-o", out)

@@ -376,6 +376,71 @@ TEST(Sections, StripsFromSectionsAndSurface) {
   }
 }
 
+// AVL's surface-wide Nspan Sspace: one -sine spacing over the whole span (fine at the tip),
+// the break on the strip edge nearest to it; per segment, each segment is fine at its own end
+// and the first strip beyond the break is as wide as the root's.
+TEST(Sections, OneSpacingOverTheSpan) {
+  AirframeSpec spec = inline_model(sectioned_wing(20, "spacing_over = \"span\""));
+  SurfaceSpec s = spec.surfaces[0];
+  ASSERT_TRUE(s.spacing_over_span);
+  s.spacing = -2.0;
+  const std::vector<double> spans = segment_spans(s);
+  const double length = spans[0] + spans[1];
+  const std::vector<SectionStrip> over = section_strips(s);
+  ASSERT_EQ(over.size(), 20u);
+  // The break on the edge nearest to it; each side's edges the span's spacing stretched
+  // linearly onto its segment.
+  int first_outer = 0;
+  while (over[static_cast<std::size_t>(first_outer)].segment == 0) ++first_outer;
+  const auto x = [&](int i) { return length * spacing_at(i / 20.0, -2.0); };
+  EXPECT_LE(std::abs(x(first_outer) - spans[0]), std::abs(x(first_outer - 1) - spans[0]));
+  EXPECT_LE(std::abs(x(first_outer) - spans[0]), std::abs(x(first_outer + 1) - spans[0]));
+  const double xb = x(first_outer);
+  for (int i = 0; i <= 20; ++i) {
+    const SectionStrip& st = over[static_cast<std::size_t>(std::min(i, 19))];
+    const double t = i == 20 ? st.t_b : st.t_a;
+    const double station =
+        (st.segment == 0 ? 0.0 : spans[0]) + t * spans[static_cast<std::size_t>(st.segment)];
+    const double expected =
+        i <= first_outer ? x(i) / xb * spans[0] : spans[0] + (x(i) - xb) / (length - xb) * spans[1];
+    EXPECT_NEAR(station, expected, 1e-12 * length) << "edge " << i;
+  }
+  // Widths fall towards the tip across the break as well; per segment they jump at it.
+  const auto jump = [&](const std::vector<SectionStrip>& st) {
+    for (std::size_t j = 1; j < st.size(); ++j)
+      if (st[j].segment != st[j - 1].segment) return st[j].width / st[j - 1].width;
+    return 0.0;
+  };
+  EXPECT_LT(jump(over), 1.3);
+  s.spacing_over_span = false;
+  const std::vector<SectionStrip> per_segment = section_strips(s);
+  EXPECT_GT(jump(per_segment), 3.0);
+  // The same area either way (to the strips' own chord axes, which turn with the washout).
+  double a = 0.0, b = 0.0;
+  for (const SectionStrip& st : over) a += st.area;
+  for (const SectionStrip& st : per_segment) b += st.area;
+  EXPECT_NEAR(a, b, 1e-6 * b);
+}
+
+TEST(Sections, OneSpacingOverTheSpanNeedsTheSurfacesStrips) {
+  const auto message = [](const std::string& text) {
+    try {
+      inline_model(text);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  std::string text = sectioned_wing(0, "spacing_over = \"span\"");
+  text.erase(text.find("strips = 0\n"), 11);
+  EXPECT_THAT(message(text), HasSubstr("expected strips (the surface's total) with "
+                                       "spacing_over = \"span\""));
+  text = sectioned_wing(10, "spacing_over = \"span\"");
+  text.replace(text.find("incidence_deg = 2"), 17, "incidence_deg = 2\nstrips = 3");
+  EXPECT_THAT(message(text), HasSubstr("expected no strips or spacing of its own"));
+  EXPECT_THAT(message(sectioned_wing(10, "spacing_over = \"every\"")), HasSubstr("spacing_over"));
+}
+
 // docs/model-format.md's worked example, as printed there: 9.6 m^2, 6 + 4 strips, the aileron
 // on the four outer strips of each half, and what the dihedral edits make of its break.
 TEST(Sections, TheDocumentedExample) {

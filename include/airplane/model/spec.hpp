@@ -147,6 +147,11 @@ struct SurfaceSpec {
   /// AVL's Sspace: the default spanwise spacing of a sectioned surface's segments (-3 ... 3:
   /// 0 equal, 1 cosine, 2 sine fine at a segment's start, -2 fine at its end, 3 equal).
   double spacing = 1.0;
+  /// How a sectioned surface's own `strips` and `spacing` lay its strips: false, each segment
+  /// its share of the strips with its own spacing; true (AVL's Nspan Sspace on the SURFACE
+  /// line), one spacing over the whole span, each inner section on the strip edge nearest to
+  /// it (sections.hpp, segment_strips()).
+  bool spacing_over_span = false;
   /// Masses placed by spanwise station (a generator's or a sectioned surface's).
   std::vector<SurfaceMassSpec> station_masses;
   SourceLocation where;          ///< the item in its file

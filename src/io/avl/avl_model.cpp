@@ -597,6 +597,8 @@ AvlImport import_avl(const AvlGeometry& g, const std::optional<AvlMass>& mass,
     s.mirror = g.iysym != 0 || (f.y_duplicate && *f.y_duplicate == 0.0);
     s.strips = f.nspan ? *f.nspan : 0;
     s.spacing = f.sspace.value_or(1.0);
+    // AVL lays a SURFACE's own Nspan Sspace as one spacing over the whole span.
+    s.spacing_over_span = f.nspan.has_value();
     s.lattice_chordwise = f.nchord;
     const std::string what = fmt::format("SURFACE '{}'", f.name);
     check_limit(f.data_where, what + ": Nchord", f.nchord, SpecSection::surface,
@@ -673,6 +675,8 @@ AvlImport import_avl(const AvlGeometry& g, const std::optional<AvlMass>& mass,
       d.mirror = false;
       const double y0 = L * f.y_duplicate.value();
       std::reverse(d.sections.begin(), d.sections.end());
+      // One spacing over the span, run the other way: sine and -sine swap (x -> 1 - x(1 - u)).
+      if (d.spacing_over_span) d.spacing = -d.spacing;
       // A segment's strips and spacing belong to its first section: move them one down.
       for (std::size_t k = 0; k + 1 < d.sections.size(); ++k) {
         d.sections[k].strips = d.sections[k + 1].strips;
@@ -853,18 +857,21 @@ AvlExport export_avl(const AirframeSpec& spec, const std::string& file_stem) {
     if (s.opposed_pair) note += " opposed_pair=true";
     if (s.sectioned()) {
       const std::vector<int> strips = segment_strips(s);
+      if (s.spacing_over_span) {
+        f.nspan = s.strips;
+        f.sspace = s.spacing;
+      }
       for (std::size_t k = 0; k < s.sections.size(); ++k) {
         const SectionSpec& x = s.sections[k];
         AvlSection c;
         c.leading_edge = avl_of(x.leading_edge);
         c.chord = x.chord;
         c.incidence_deg = x.incidence / units::deg;
-        if (k + 1 < s.sections.size()) {
-          c.nspan = strips[k];
-          c.sspace = x.spacing.value_or(s.spacing);
-        } else {
-          c.nspan = 1;
-          c.sspace = 1.0;
+        // Per section only without the SURFACE line's Nspan Sspace.
+        const bool last = k + 1 == s.sections.size();
+        if (!s.spacing_over_span) {
+          c.nspan = last ? 1 : strips[k];
+          c.sspace = last ? 1.0 : x.spacing.value_or(s.spacing);
         }
         apply_data(c, section_data_of(x.airfoil.empty() ? s.airfoil : x.airfoil, s.opposed_pair));
         for (const ControlSpec& k2 : x.controls)
@@ -1125,6 +1132,8 @@ ImportedFiles imported_model_files(const AvlImport& imported, const std::string&
     }
     if (s.strips > 0) t += fmt::format("strips = {}\n", s.strips);
     t += fmt::format("spacing = {}\n", num(s.spacing));
+    if (s.spacing_over_span)
+      t += "spacing_over = \"span\"  # AVL's SURFACE Nspan Sspace: one spacing over the span\n";
     for (std::size_t k = 0; k < s.sections.size(); ++k) {
       const SectionSpec& c = s.sections[k];
       t += fmt::format(
