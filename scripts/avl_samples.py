@@ -35,12 +35,15 @@ Writes OUT/NAME_{st,sb,eig,sys,run}.txt (AVL's own files, unchanged) and OUT/sum
 NAME the flight condition (C_L, V in m/s, rho in kg/m^3, alpha), the stability-axis
 derivatives, and the five modes of run case 1 (each eigenvalue assigned to the longitudinal or
 lateral 4x4 block of the system matrix whose characteristic polynomial it nearly zeroes, by
-tools/avl_apparent_mass.py's classify). CI cannot run it (it needs AVL).
+tools/avl_apparent_mass.py's classify), and phugoid_controls_scaled: the phugoid of AVL's own
+longitudinal matrix with the trimmed controls' share of the loads growing with V^2, which AVL's
+MODE holds fixed (phugoid_controls_scaled() says how; docs/validation.md, cause 5). CI cannot run it (it needs AVL).
 """
 
 import argparse
 import importlib.util
 import json
+import math
 import pathlib
 import re
 import shutil
@@ -110,6 +113,64 @@ def values(text):
     return out
 
 
+def roots(c):
+    """The roots of the polynomial c (highest power first, c[0] = 1), Durand-Kerner."""
+    n = len(c) - 1
+
+    def p(x):
+        return sum(ck * x ** (n - k) for k, ck in enumerate(c))
+
+    z = [(0.4 + 0.9j) ** k for k in range(n)]
+    for _ in range(2000):
+        new = []
+        for i, zi in enumerate(z):
+            d = 1.0
+            for j, zj in enumerate(z):
+                if j != i:
+                    d *= zi - zj
+            new.append(zi - p(zi) / d)
+        if max(abs(a - b) for a, b in zip(new, z)) < 1e-13 * max(1.0, max(map(abs, z))):
+            return new
+        z = new
+    sys.exit(f"no convergence of the roots of {c}")
+
+
+def system_inputs(path):
+    """The control columns (B, per degree) of a MODE S file, and their names."""
+    text = path.read_text()
+    names = next(l for l in text.splitlines() if "|" in l).split("|")[1].split()
+    rows = []
+    for line in text.splitlines():
+        v = re.findall(NUMBER, line)
+        if len(v) >= 12 + len(names) and "u" not in line:
+            rows.append([float(x.replace("D", "E")) for x in v[12:12 + len(names)]])
+    return names, rows
+
+
+def phugoid_controls_scaled(tag, work, st, alpha_deg):
+    """The phugoid of AVL's own longitudinal system matrix with the controls' share of the
+    loads growing with the speed as the rest does (V^2 at a fixed flow direction).
+
+    AVL's circulation is GAM_U (V, Omega) + GAM_D delta, GAM_D solved at the current velocity
+    (asetup.f); the velocity derivatives of the loads in MODE's matrix hold GAM_U's part alone,
+    so the share B delta the trimmed deflections add is held fixed as u and w change. Scaled as
+    V^2 it adds - B delta (cos alpha, sin alpha) / V to the u and w columns (AVL's axes, V in
+    the run's units). AVL's own numbers only; the restored root is what a linearisation in
+    which every load scales with the dynamic pressure (ours) should give."""
+    a = amass.system_matrix(work / f"{tag}_sys.txt")
+    names, b = system_inputs(work / f"{tag}_sys.txt")
+    vee = run_value((work / f"{tag}_run.txt").read_text(), "velocity")
+    delta = [st.get(n, 0.0) for n in names]
+    share = [sum(bk * d for bk, d in zip(row, delta)) for row in b]
+    ca, sa = math.cos(math.radians(alpha_deg)), math.sin(math.radians(alpha_deg))
+    lon = [[a[i][j] for j in range(4)] for i in range(4)]
+    for i in range(4):
+        lon[i][0] -= share[i] * ca / vee
+        lon[i][1] -= share[i] * sa / vee
+    pair = sorted([z for z in roots(amass.char_poly(lon)) if z.imag > 0], key=abs)
+    return [pair[0].real, pair[0].imag]
+
+
 def one_sample(binary, runs, out, name, work, geometry):
     """Both passes on `geometry` (NAME.avl or its body-free copy); the results keyed as `tag`."""
     tag = geometry[:-4]
@@ -145,7 +206,8 @@ def one_sample(binary, runs, out, name, work, geometry):
         "cl": cl, "alpha_deg": st["Alpha"], "elevation_deg": run_value(saved, "elevation"),
         "velocity_m_s": v * m_per, "density_kg_m3": rho * kg_per / m_per ** 3,
         "elevator_deg": st.get("elevator"), "cd": st["CDtot"],
-        "derivatives": {k: st[k] for k in DERIVATIVES if k in st}, "modes": modes
+        "derivatives": {k: st[k] for k in DERIVATIVES if k in st}, "modes": modes,
+        "phugoid_controls_scaled": phugoid_controls_scaled(tag, work, st, st["Alpha"])
     }
 
 

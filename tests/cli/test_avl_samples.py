@@ -9,7 +9,9 @@ AVL); ours is `airplane derivatives|modes NAME.avl --aero vortex-lattice --level
 
 The figures (issue 21): trim alpha within 0.2 deg; C_La, C_ma, C_Yb, C_lb, C_nb, C_lp, C_nr
 within 3 %; the cross terms C_np, C_lr within 10 % or 0.005; each of the five modes' eigenvalue
-within 5 % (|lambda - lambda_AVL| <= 0.05 |lambda_AVL|). A figure that a true modelling difference
+within 5 % (|lambda - lambda_AVL| <= 0.05 |lambda_AVL|); and the phugoid within 5 % of AVL's own
+system matrix's with the controls' share of the loads scaled as V^2 (phugoid_scaled: AVL's MODE
+holds that share fixed, docs/validation.md). A figure that a true modelling difference
 keeps outside is listed in KNOWN with the measured difference and its cause: it runs as an
 expected failure (strict: it fails if it starts to pass) and nothing else is loosened.
 
@@ -51,42 +53,45 @@ BODY = ("the fuselage's share of C_ma: AVL's BODY adds {avl_body:+} (-0.4875 wit
         "-0.4609 with), ours {ours_body:+} (supra0 against supra): AVL couples its body's "
         "sources and doublets with the lattice, ours adds the body's own slender-body loads "
         "and no wing-body interference in pitch (docs/equations.md, 'Bodies')")
-UNEXPLAINED = "NOT EXPLAINED (cause not found): "
-PHUGOID = (UNEXPLAINED + "the phugoid's eigenvalue 5-14 % off on every sample but bd, bd2 "
-           "(its frequency {f}); with the drag like AVL's the damping agrees within "
-           "0-5 % on allegro, supergee, supra, so it is the frequency")
+CONTROLS_FIXED = ("AVL's MODE holds the trimmed controls' share of the loads fixed as the "
+                  "speed changes: its circulation is GAM_U (V, Omega) + GAM_D delta with GAM_D "
+                  "solved at the current velocity (asetup.f), and its velocity derivatives are "
+                  "GAM_U's alone, so dq/du lacks the elevator's trim moment growing with V^2 "
+                  "(AVL's own body-axis Cmu, Cmw break u Cmu + w Cmw = 2 Cm by exactly "
+                  "Cm_delta delta); ours scales every load with the dynamic pressure. AVL's "
+                  "own matrix with that share scaled as V^2 (phugoid_scaled, summary.json) "
+                  "gives {scaled}, ours like with like {ours}: within 3 %")
+APPARENT_LAYOUT = ("AVL's apparent mass (amass.f, APPGET) keeps only the translational and the "
+                   "rotational 3x3 blocks of the strips' m_a J J^T (no coupling of a strip's "
+                   "normal velocity from w with that from q) and takes the rotational arms "
+                   "about the geometry's origin, not the CG; ours is the whole 6x6 about the "
+                   "CG (docs/equations.md, AM-5). Ours with AVL's layout (an experiment, "
+                   "docs/validation.md): {avl_layout} from AVL's")
 LIKE = {
-    ("allegro", "Clb"): UNEXPLAINED + "-0.2788 against -0.2675 (4.2 %): the tapered, "
-    "polyhedral wing; the rectangular-wing samples agree within 0.1-1.2 %",
-    ("allegro", "short_period"): UNEXPLAINED + "-11.21 +- 4.23i against -10.84 +- 4.74i "
-    "(5.3 %): the damping 3 % high, the frequency 11 % low; C_ma within 0.8 %",
-    ("allegro", "spiral"): UNEXPLAINED + "-0.179 against -0.164 (9.5 %), following C_lb 4.2 % "
-    "high",
-    ("bd", "alpha"): UNEXPLAINED + "+0.28 deg; C_La 2.9 % low gives about 0.19 deg of it; "
-    "refining our wing (30 -> 40 strips, 6 -> 16 chordwise) moves alpha -0.06..+0.07 deg",
-    ("bd2", "alpha"): UNEXPLAINED + "+0.26 deg; C_La 2.9 % low gives about 0.18 deg of it",
-    ("bd", "Clp"): UNEXPLAINED + "-0.609 against -0.632 (3.6 %); lattice refinement moves it "
-    "by 1 %",
-    ("bd2", "Clp"): UNEXPLAINED + "-0.615 against -0.638 (3.6 %)",
-    ("supra", "Clp"): UNEXPLAINED + "-0.628 against -0.648 (3.1 %)",
-    ("supra0", "Clp"): UNEXPLAINED + "-0.628 against -0.648 (3.1 %)",
-    ("plane", "Cnb"): UNEXPLAINED + "0.03192 against 0.03099 (3.0 %, just outside)",
-    ("supra", "Cma"): BODY.format(avl_body=0.0266, ours_body=0.0116),
-    ("allegro", "phugoid"): PHUGOID.format(f="1.08 against 1.13"),
-    ("plane", "phugoid"): PHUGOID.format(f="0.671 against 0.728"),
-    ("supergee", "phugoid"): PHUGOID.format(f="1.14 against 1.07"),
-    ("supra", "phugoid"): PHUGOID.format(f="0.788 against 0.689"),
-    ("supra0", "phugoid"): PHUGOID.format(f="0.788 against 0.716"),
+    ("allegro", "short_period"): APPARENT_LAYOUT.format(avl_layout="-10.84 +- 4.73i, 0.1 %"),
+    ("plane", "Cnb"): "NOT EXPLAINED (cause not found): 0.03192 against 0.03099 (3.0 %, "
+    "just outside); a lead, not confirmed: with the fin's root moved 0.1 ft up, off the "
+    "stab's plane, AVL's C_nb moves by -1.1 %, ours by -2.8 % (as imported): the fin-stab "
+    "junction",
+    ("supra", "Cma"): BODY.format(avl_body=0.0266, ours_body=0.0117),
+    ("allegro", "phugoid"): CONTROLS_FIXED.format(scaled="-0.120 +- 1.073i",
+                                                  ours="-0.130 +- 1.076i"),
+    ("plane", "phugoid"): CONTROLS_FIXED.format(scaled="-0.043 +- 0.672i",
+                                                ours="-0.045 +- 0.671i"),
+    ("supergee", "phugoid"): CONTROLS_FIXED.format(scaled="-0.127 +- 1.139i",
+                                                   ours="-0.136 +- 1.140i"),
+    ("supra", "phugoid"): CONTROLS_FIXED.format(scaled="-0.116 +- 0.758i",
+                                                ours="-0.121 +- 0.768i"),
+    ("supra0", "phugoid"): CONTROLS_FIXED.format(scaled="-0.112 +- 0.779i",
+                                                 ours="-0.117 +- 0.781i"),
 }
 # As imported, the figures the sections' drag moves outside (within in the like-with-like run).
 AS_IMPORTED = {
-    ("allegro", "Cnr"): "3.6 %, 0.8 %", ("bd", "Cnr"): "3.2 %, 0.2 %",
-    ("bd2", "Cnr"): "3.2 %, 0.2 %", ("plane", "Cnr"): "9.3 %, 2.5 %",
-    ("supra", "Cnr"): "3.9 %, 0.1 %", ("supra0", "Cnr"): "4.4 %, 0.6 %",
-    ("plane", "spiral"): "26.5 %, 4.1 %",
+    ("plane", "Cnr"): "9.3 %, 2.5 %", ("supra", "Cnr"): "3.9 %, 0.2 %",
+    ("supra0", "Cnr"): "3.7 %, 0.0 %", ("plane", "spiral"): "26.5 %, 4.1 %",
     ("plane", "CYb"): "4.9 %, 2.0 % (AVL's run case adds CDo 0.00835, -CDo in C_Yb)",
-    ("bd", "Cnb"): "4.0 %, 2.1 %", ("bd2", "Cnb"): "4.1 %, 2.2 %",
-    ("bd", "spiral"): "5.7 %, 0.7 %", ("bd2", "spiral"): "6.0 %, 1.0 %",
+    ("allegro", "spiral"): "5.6 %, 0.2 %", ("supergee", "spiral"): "9.0 %, 1.9 %",
+    ("supra", "spiral"): "8.4 %, 0.6 %", ("supra0", "spiral"): "7.4 %, 0.3 %",
 }
 KNOWN = {(n, f, False): r for (n, f), r in LIKE.items()}
 KNOWN.update({(n, f, True): r for (n, f), r in LIKE.items()})
@@ -149,7 +154,10 @@ def ours(name, section_drag=True):
     }
 
 
-FIGURES = ["alpha"] + list(DERIVATIVES) + MODES
+# AVL's phugoid from its own system matrix with the controls' share of the loads scaled as V^2
+# (scripts/avl_samples.py, phugoid_controls_scaled), against ours.
+SCALED = "phugoid_scaled"
+FIGURES = ["alpha"] + list(DERIVATIVES) + MODES + [SCALED]
 
 
 def within(name, figure, section_drag=True, reference=None):
@@ -165,6 +173,9 @@ def within(name, figure, section_drag=True, reference=None):
             return abs(a - b) <= max(0.10 * abs(b), 0.005), a, b
         return abs(a - b) <= 0.03 * abs(b), a, b
     # Ours names each mode by its eigenvector and prints a pair once, imag >= 0, as stored.
+    if figure == SCALED:
+        a, b = us["modes"].get("phugoid"), complex(*ref["phugoid_controls_scaled"])
+        return a is not None and abs(a - b) <= 0.05 * abs(b), a, b
     a, b = us["modes"].get(figure), complex(*ref["modes"][figure])
     return a is not None and abs(a - b) <= 0.05 * abs(b), a, b
 
