@@ -3,6 +3,7 @@
 tests/cli/test_avl_samples.py (issue 21, item 6).
 
     scripts/avl_samples.py AVL_BINARY [--runs AVL_RUNS_FOLDER] [--out OUT_FOLDER] [NAME ...]
+    scripts/avl_samples.py AVL_BINARY --variants   # OUT/variants: edited bd and plane (VARIANTS)
 
 NAME defaults to the samples of AVL's runs/ folder with a mass file: allegro bd bd2 plane
 supergee supra supra0; --runs to AVL_BINARY's ../../src/runs (AVL's source tree as built);
@@ -211,11 +212,64 @@ def one_sample(binary, runs, out, name, work, geometry):
     }
 
 
+def bd_wing(nspan_sspace):
+    """bd.avl with its WING's SURFACE line "6  1.0   30 -2.0" made "6  1.0 NSPAN_SSPACE"."""
+    def edit(text):
+        assert "6  1.0   30 -2.0" in text
+        return text.replace("6  1.0   30 -2.0", f"6  1.0   {nspan_sspace}".rstrip(), 1)
+    return edit
+
+
+def bd_per_segment(text):
+    """bd.avl with the wing's 30 strips given per segment as our old import laid them (9, 12,
+    7, 1, 1 by span, each at Sspace -2.0) instead of on its SURFACE line."""
+    text = bd_wing("")(text)
+    lines, out, counts, wing = text.splitlines(), [], iter([9, 12, 7, 1, 1]), False
+    for i, line in enumerate(lines):
+        if line.strip().upper().startswith("SURFACE"):
+            wing = lines[i + 1].strip() == "WING"
+        if wing and i > 0 and lines[i - 1].strip().upper().startswith("SECTION"):
+            n = next(counts, None)
+            line = "  ".join(line.split()[:5] + ([str(n), "-2.0"] if n else []))
+        out.append(line)
+    return "\n".join(out) + "\n"
+
+
+def plane_fin_up(text):
+    """plane.avl with its FIN's TRANSLATE 6 0 0.5 made 6 0 0.6: the fin's root 0.1 ft above
+    the stab's plane."""
+    i = text.index("FIN")
+    j = text.index("6.0   0.0  0.5", i)
+    return text[:j] + "6.0   0.0  0.6" + text[j + len("6.0   0.0  0.5"):]
+
+
+# The variants of docs/validation.md's causes 4 and 7: (tag, sample, geometry edit).
+VARIANTS = [("bd_seg", "bd", bd_per_segment), ("bd_eq60", "bd", bd_wing("60 0.0")),
+            ("bd_cos30", "bd", bd_wing("30 1.0")), ("plane_fin", "plane", plane_fin_up)]
+
+
+def variants(binary, runs, out, work):
+    """AVL on the variants of VARIANTS, each flown as its sample: OUT/variants/TAG.avl (the
+    geometry), TAG_{st,sb,eig,sys,run}.txt and summary.json."""
+    folder = out / "variants"
+    folder.mkdir(parents=True, exist_ok=True)
+    summary = {"source": "AVL 3.32 by scripts/avl_samples.py --variants", "samples": {}}
+    for tag, name, edit in VARIANTS:
+        text = edit((runs / f"{name}.avl").read_text())
+        (work / f"{tag}.avl").write_text(text)
+        (folder / f"{tag}.avl").write_text(text)
+        summary["samples"][tag] = one_sample(binary, runs, folder, name, work, f"{tag}.avl")
+        print(tag, json.dumps(summary["samples"][tag]))
+    (folder / "summary.json").write_text(json.dumps(summary, indent=1) + "\n")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("avl", type=pathlib.Path)
     ap.add_argument("--runs", type=pathlib.Path)
     ap.add_argument("--out", type=pathlib.Path, default=HERE.parent / "tests/data/avl-samples")
+    ap.add_argument("--variants", action="store_true",
+                    help="only the variants of bd and plane (docs/validation.md, causes 4, 7)")
     ap.add_argument("names", nargs="*", default=SAMPLES)
     a = ap.parse_intermixed_args()
     binary = a.avl.resolve()
@@ -226,6 +280,9 @@ def main():
     with tempfile.TemporaryDirectory() as tmp:
         work = pathlib.Path(tmp) / "runs"
         shutil.copytree(runs, work)
+        if a.variants:
+            variants(binary, runs, a.out, work)
+            return
         for name in a.names:
             geometries = [f"{name}.avl"]
             text = (runs / f"{name}.avl").read_text()
