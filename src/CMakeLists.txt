@@ -83,6 +83,7 @@ airplane_room(aero
     aero/airframe.cpp
     aero/apparent_mass.cpp
     aero/body.cpp
+    aero/body_lattice.cpp
     aero/controls.cpp
     aero/lattice_influence.cpp
     aero/profile_drag.cpp

@@ -5,6 +5,7 @@ add_executable(airplane_tests
   unit/aero_test.cpp
   unit/apparent_mass_test.cpp
   unit/body_test.cpp
+  unit/body_lattice_test.cpp
   unit/airfoil_file_test.cpp
   unit/airfoil_polar_test.cpp
   unit/airfoil_test.cpp

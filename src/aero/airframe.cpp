@@ -664,6 +664,14 @@ namespace {
 // The lattice surfaces of a spec, relative to the CG: a generator's straight quarter-chord
 // line from its root along its span axis, its chord law from the planform and area; an
 // explicit panel becomes one rectangular strip of its area and chord, centred on its c.p.
+// The bodies' field that the lattice feels, each body marked as felt; none without bodies (the
+// lattice as before). Used only while the lattice is built.
+OnsetField body_field(Airframe& af) {
+  if (af.bodies.empty()) return {};
+  for (Body& b : af.bodies) b.in_lattice = true;
+  return [&bodies = af.bodies](const Vec3& r_b) { return bodies_onset(bodies, r_b); };
+}
+
 std::vector<LatticeSurface> lattice_surfaces(const AirframeSpec& spec, Airframe& af,
                                              const Vec3& cg) {
   std::vector<LatticeSurface> out;
@@ -845,11 +853,13 @@ Airframe compile(const AirframeSpec& spec, SimdVariant simd) {
   check_finite_geometry(af, g, spec.where);
   add_thrusts(spec, af);
   prepare_aerodynamics(af, simd);
+  // The bodies (aero/body.hpp), whose sources and doublets the lattice feels.
+  compile_bodies(spec, af);
   // The vortex lattice replaces the strip theory's stage when the spec asks for it.
   af.aerodynamics = spec.aerodynamics;
   if (spec.aerodynamics == AeroModel::vortex_lattice) {
     af.lattice = std::make_shared<const VortexLattice>(
-        build_lattice(lattice_surfaces(spec, af, mp.cg), af.airfoils));
+        build_lattice(lattice_surfaces(spec, af, mp.cg), af.airfoils, body_field(af)));
     af.aero = &vortex_lattice_wrench;
     std::stable_sort(
         af.control_strips.begin(), af.control_strips.end(),
@@ -864,7 +874,7 @@ Airframe compile(const AirframeSpec& spec, SimdVariant simd) {
     af.drags.push_back({d.name, d.position - af.cg_datum, d.area});
   add_profile_drag(af);
   // The bodies' loads on top (aero/body.hpp).
-  add_bodies(spec, af);
+  add_bodies(af);
   // The air's apparent mass over the strips of the aerodynamics just chosen.
   af.apparent_mass = apparent_mass_on(spec);
   if (af.apparent_mass) af.apparent_mass_b = apparent_mass_per_density(strip_plates(af));

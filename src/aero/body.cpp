@@ -121,9 +121,10 @@ Wrench friction_loads(const Body& body, const Vec3& v_b, const Vec3& omega_b, do
 }
 
 // DATCOM 5.1.2.1: the rolling moment of the wing-body interference, L = q S b Delta C_l_beta
-// sin(beta) = (rho/2) S b Delta C_l_beta |v| v_y, about body x.
+// sin(beta) = (rho/2) S b Delta C_l_beta |v| v_y, about body x; none where the lattice feels
+// the body (its coupling takes the term's place).
 Wrench wing_body_loads(const Body& body, const Vec3& v_b, double rho) {
-  if (body.wing_body_clb == 0.0) return {};
+  if (body.wing_body_clb == 0.0 || body.in_lattice) return {};
   const double L =
       0.5 * rho * body.wing_area * body.wing_span * body.wing_body_clb * v_b.norm() * v_b.y();
   return {Vec3::Zero(), Vec3(L, 0.0, 0.0)};
@@ -282,9 +283,12 @@ Body compiled_body(const AirframeSpec& spec, const Airframe& af, const BodySpec&
 
 }  // namespace
 
-void add_bodies(const AirframeSpec& spec, Airframe& af) {
-  af.body_free_aero = af.aero;
+void compile_bodies(const AirframeSpec& spec, Airframe& af) {
   for (const BodySpec& s : spec.bodies) af.bodies.push_back(compiled_body(spec, af, s));
+}
+
+void add_bodies(Airframe& af) {
+  af.body_free_aero = af.aero;
   if (!af.bodies.empty()) af.aero = &with_bodies;
 }
 

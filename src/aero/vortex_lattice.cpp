@@ -298,7 +298,7 @@ InputError singular_lattice(const VortexLattice& L,
 }  // namespace
 
 VortexLattice build_lattice(const std::vector<LatticeSurface>& surfaces,
-                            const std::vector<AirfoilTable>& airfoils) {
+                            const std::vector<AirfoilTable>& airfoils, const OnsetField& onset) {
   VortexLattice L;
   std::vector<Vec3> t1s, t2s;  // per element, the unit vectors across its bound leg
   for (std::size_t si = 0; si < surfaces.size(); ++si) {
@@ -447,6 +447,13 @@ VortexLattice build_lattice(const std::vector<LatticeSurface>& surfaces,
     R.block<1, 3>(i, 3) = c.cross(n).transpose();
     R(i, 6 + L.element_strip[ii]) = 1.0;
   }
+  // A further onset field (the bodies') v_o = D(c_i) x at the control points adds to the air's
+  // velocity: (V_air + v_o + v_ind) . n = 0 makes the right-hand side B_i - n_i^T D(c_i).
+  if (onset)
+    for (Index i = 0; i < N; ++i) {
+      const std::size_t ii = static_cast<std::size_t>(i);
+      R.block<1, 6>(i, 0) -= L.control_normal_b[ii].transpose() * onset(L.control_b[ii]);
+    }
   // One factorisation (in place), one solve for every right-hand side.
   const Eigen::PartialPivLU<Eigen::Ref<Eigen::MatrixXd>> lu(A);
   const double rcond = lu.rcond();
@@ -491,6 +498,14 @@ VortexLattice build_lattice(const std::vector<LatticeSurface>& surfaces,
     L.element_x.row(3 * k) = G.row(k);
     L.element_x.row(3 * k + 1) = C1G.row(k);
     L.element_x.row(3 * k + 2) = C2G.row(k);
+    // The onset field at the bound leg (its components across the leg) loads it as the
+    // induced velocity does.
+    if (onset) {
+      const std::size_t kk = static_cast<std::size_t>(k);
+      const Eigen::Matrix<double, 3, 6> D = onset(L.mid_b[kk]);
+      L.element_x.row(3 * k + 1) += t1s[kk].transpose() * D;
+      L.element_x.row(3 * k + 2) += t2s[kk].transpose() * D;
+    }
     L.element_u.row(3 * k) = H.row(k);
     L.element_u.row(3 * k + 1) = C1H.row(k);
     L.element_u.row(3 * k + 2) = C2H.row(k);

@@ -172,17 +172,31 @@ TEST(Body, WingBodyRollDueToSideslipFollowsDatcom) {
 }
 
 TEST(Body, TheFrontDoorAddsTheBodyToEitherAerodynamics) {
+  // The airframe's loads are its surfaces' stage plus the body's own; with strip theory the
+  // surfaces' stage is the bare airframe's, with the lattice it feels the body (its sources
+  // and doublets, body_lattice_test.cpp) and its DATCOM term is left out.
   for (const char* aero : {"strip", "vortex-lattice"}) {
     const std::string model = fmt::format("[model]\naerodynamics = \"{}\"\n", aero);
     const std::string text = model + std::string(three_point_masses) + wing_at(0.3);
     const Airframe with = inline_airframe(text + ellipsoid_body(8.0, 1.0, 40, 3.0));
     const Airframe bare = inline_airframe(text);
+    const bool lattice = std::string(aero) != "strip";
+    EXPECT_EQ(with.bodies[0].in_lattice, lattice);
     const Vec3 v(40.0, 3.0, 2.0), w(0.1, 0.05, -0.1);
     const Wrench total = aero_wrench(with, v, w, 1.2);
-    const Wrench surfaces = aero_wrench(bare, v, w, 1.2);
+    const Wrench surfaces = with.body_free_aero(with, v, w, 1.2, Controls{});
     const Wrench body = body_wrench(with.bodies[0], v, w, 1.2);
     EXPECT_TRUE(near_all(Vec3(total.F_b - surfaces.F_b), body.F_b, 1e-9, 1e-9)) << aero;
     EXPECT_TRUE(near_all(Vec3(total.M_b - surfaces.M_b), body.M_b, 1e-9, 1e-9)) << aero;
+    const Wrench alone = aero_wrench(bare, v, w, 1.2);
+    const Wrench datcom = body_loads(with.bodies[0], v, w, 1.2).wing_body;
+    if (lattice) {
+      EXPECT_EQ(datcom.M_b.norm(), 0.0);
+      EXPECT_GT((surfaces.M_b - alone.M_b).norm(), 1e-3 * alone.M_b.norm());
+    } else {
+      EXPECT_GT(datcom.M_b.norm(), 0.0);
+      EXPECT_TRUE(near_all(surfaces.M_b, alone.M_b, 1e-12, 1e-12));
+    }
   }
 }
 

@@ -97,6 +97,9 @@ struct Body {
   /// The terms of it: the wing root's height below the axis z_w (m), the equivalent diameter
   /// there D (m) and the wing's aspect ratio A.
   double wing_z = 0.0, wing_diameter = 0.0, wing_aspect = 0.0;
+  /// The vortex lattice feels the body's sources and doublets (body_onset()): the DATCOM term
+  /// above is then left out of its loads, the lattice's coupling taking its place.
+  bool in_lattice = false;
 };
 
 /// The outline of a panel made from sections: its strip's trapezoid, m, body axes relative to

@@ -11,10 +11,14 @@
 ///    1977): f = -eta c_dc (rho / 2) |v_c| v_c d_c on each station's projected width d_c;
 ///  - skin friction and form drag (Raymer, "Aircraft Design", 1992, eqs. 12.27 and 12.31):
 ///    D = q S_wet C_f FF along the flow at the body's centroid, C_f at one Reynolds number;
-///  - the wing-body interference in roll due to sideslip (USAF DATCOM sec. 5.1.2.1):
+///  - the wing-body interference: in the vortex lattice, the body's line of sources
+///    (thickness) and doublets (cross-flow) in the lattice's boundary conditions and in the
+///    velocity of its Kutta-Joukowski forces (body_onset(); docs/equations.md, "Bodies in the
+///    lattice"); with strip theory, in roll due to sideslip only, USAF DATCOM sec. 5.1.2.1:
 ///    Delta C_l_beta = 1.2 sqrt(A) (z_w / b) (2 D / b) per rad, z_w the wing root's height
 ///    below the body's axis, D the body's equivalent diameter at the wing root.
 
+#include <Eigen/Core>
 #include <vector>
 
 #include "airplane/aero/airframe.hpp"
@@ -80,11 +84,27 @@ struct BodyLoads {
 };
 BodyLoads body_loads(const Body& body, const Vec3& v_b, const Vec3& omega_b, double rho);
 
+/// The velocity (m/s) that the slender-body singularities of `body` induce at the point r_b
+/// (m, body axes relative to the CG), per unit x = (v_b, omega_b) (3 x 6): a line of sources
+/// sigma = (V . e) dS/ds and of doublets p = 2 pi C W (the far-field doublet of each section
+/// moving through the local cross-flow W) along the body's axis, segment by segment between
+/// stations, with V = -(v_b + omega_b x r) the air's velocity at the segment's midpoint
+/// (Munk 1924; Katz & Plotkin 2001, sec. 8.2 and eqs. 3.12, 3.36). Inside the body (within
+/// a section's ellipse) the air moves with the body: the point's own cross-flow cancelled,
+/// -(I - e e^T) times the air's velocity there (docs/equations.md, "Bodies in the lattice").
+Eigen::Matrix<double, 3, 6> body_onset(const Body& body, const Vec3& r_b);
+
+/// The sum of body_onset() over `bodies`.
+Eigen::Matrix<double, 3, 6> bodies_onset(const std::vector<Body>& bodies, const Vec3& r_b);
+
 /// Compiles the bodies of `spec` into `af.bodies` (af's CG, wing and reference quantities
-/// already set) and makes `af.aero` add their loads (the surfaces' stage kept as
-/// af.body_free_aero); without bodies, af.aero stays as it is. Throws InputError at the body
+/// already set), before the lattice that feels them is built. Throws InputError at the body
 /// for stations that do not increase from 0 to its length, tables of different lengths, a
 /// negative width or height, or a body of no volume.
-void add_bodies(const AirframeSpec& spec, Airframe& af);
+void compile_bodies(const AirframeSpec& spec, Airframe& af);
+
+/// Makes `af.aero` add the loads of af.bodies (the surfaces' stage kept as
+/// af.body_free_aero); without bodies, af.aero stays as it is.
+void add_bodies(Airframe& af);
 
 }  // namespace airplane

@@ -21,6 +21,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <functional>
 #include <vector>
 
 #include "airplane/aero/controls.hpp"
@@ -145,17 +146,27 @@ struct VortexLattice {
   std::size_t strips() const { return strip_area.size(); }
 };
 
+/// A velocity field the lattice's surfaces feel besides the free stream and rotation (the
+/// bodies' sources and doublets, aero/body.hpp), linear in x = (v_b, omega_b): at the point
+/// r_b (m, body axes relative to the CG) its velocity per unit x (3 x 6, m/s per unit x).
+using OnsetField = std::function<Eigen::Matrix<double, 3, 6>(const Vec3& r_b)>;
+
 /// The largest number of strips one lattice may have (the evaluation's scratch lives on the
 /// stack).
 inline constexpr int max_lattice_strips = 2048;
 
 /// Builds the lattice of `surfaces` and factors its influence matrix once. `airfoils` are the
 /// section tables the surfaces name (their slope and zero-lift angle fix each strip's straight
-/// line). Throws InputError without a file position when a surface has fewer than one strip
-/// or element, a non-positive chord, a missing airfoil, or the lattice exceeds
-/// max_lattice_strips; std::runtime_error when the influence matrix is singular.
+/// line). `onset` (optional) is a further field the surfaces feel: taken once at every control
+/// point into the boundary conditions' right-hand side (the influence matrix stays the
+/// surfaces' own) and at every bound leg's midpoint into the velocity of its Kutta-Joukowski
+/// force (docs/equations.md, "Bodies in the lattice"). Throws InputError without a file position
+/// when a surface has fewer than one strip or element, a non-positive chord, a missing airfoil, or
+/// the lattice exceeds max_lattice_strips; std::runtime_error when the influence matrix is
+/// singular.
 VortexLattice build_lattice(const std::vector<LatticeSurface>& surfaces,
-                            const std::vector<AirfoilTable>& airfoils);
+                            const std::vector<AirfoilTable>& airfoils,
+                            const OnsetField& onset = {});
 
 /// Velocity induced at `x_b` by a horseshoe of unit circulation with bound leg from a_b to b_b
 /// and trailing legs to infinity along -x (m/s per m^2/s), with a Scully (Vatistas n = 1)
