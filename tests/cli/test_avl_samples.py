@@ -47,10 +47,10 @@ SECTION_DRAG = ("our import gives sections without CDCL (all of these) the NACA 
                 "c_d about 0.008, AVL none: the strips' drag changes with yaw and roll rate "
                 "(Delta C_nr about -c_d/3) and the glide's drag; without it (the like-with-like "
                 "test) this figure is within")
-BODY = ("the fuselage's share of C_ma: AVL's BODY adds {avl_body:+} (-0.4875 without it, "
-        "-0.4609 with), ours {ours_body:+} (supra0 against supra): AVL couples its body's "
-        "sources and doublets with the lattice, ours adds the body's own slender-body loads "
-        "and no wing-body interference in pitch (docs/equations.md, 'Bodies')")
+BODY_SPIRAL = ("like with like, 0.07692 against 0.07314 (5.2 %): the body's share agrees "
+               "(AVL's BODY moves the spiral root by -0.00593, from supra_nobody's 0.07907; "
+               "ours by -0.00590, from supra0's 0.08282), so the 5.2 % is supra0's own 4.7 % "
+               "(0.08282 against 0.07907) on a smaller root")
 UNEXPLAINED = "NOT EXPLAINED (cause not found): "
 PHUGOID = (UNEXPLAINED + "the phugoid's eigenvalue 5-14 % off on every sample but bd, bd2 "
            "(its frequency {f}); with the drag like AVL's the damping agrees within "
@@ -62,16 +62,15 @@ LIKE = {
     "(5.3 %): the damping 3 % high, the frequency 11 % low; C_ma within 0.8 %",
     ("allegro", "spiral"): UNEXPLAINED + "-0.179 against -0.164 (9.5 %), following C_lb 4.2 % "
     "high",
-    ("bd", "alpha"): UNEXPLAINED + "+0.28 deg; C_La 2.9 % low gives about 0.19 deg of it; "
+    ("bd", "alpha"): UNEXPLAINED + "+0.32 deg; C_La 2.6 % low gives about 0.17 deg of it; "
     "refining our wing (30 -> 40 strips, 6 -> 16 chordwise) moves alpha -0.06..+0.07 deg",
-    ("bd2", "alpha"): UNEXPLAINED + "+0.26 deg; C_La 2.9 % low gives about 0.18 deg of it",
-    ("bd", "Clp"): UNEXPLAINED + "-0.609 against -0.632 (3.6 %); lattice refinement moves it "
+    ("bd2", "alpha"): UNEXPLAINED + "+0.32 deg; C_La 2.6 % low gives about 0.17 deg of it",
+    ("bd", "Clp"): UNEXPLAINED + "-0.610 against -0.632 (3.5 %); lattice refinement moves it "
     "by 1 %",
-    ("bd2", "Clp"): UNEXPLAINED + "-0.615 against -0.638 (3.6 %)",
+    ("bd2", "Clp"): UNEXPLAINED + "-0.616 against -0.638 (3.5 %)",
     ("supra", "Clp"): UNEXPLAINED + "-0.628 against -0.648 (3.1 %)",
     ("supra0", "Clp"): UNEXPLAINED + "-0.628 against -0.648 (3.1 %)",
     ("plane", "Cnb"): UNEXPLAINED + "0.03192 against 0.03099 (3.0 %, just outside)",
-    ("supra", "Cma"): BODY.format(avl_body=0.0266, ours_body=0.0116),
     ("allegro", "phugoid"): PHUGOID.format(f="1.08 against 1.13"),
     ("plane", "phugoid"): PHUGOID.format(f="0.671 against 0.728"),
     ("supergee", "phugoid"): PHUGOID.format(f="1.14 against 1.07"),
@@ -80,18 +79,19 @@ LIKE = {
 }
 # As imported, the figures the sections' drag moves outside (within in the like-with-like run).
 AS_IMPORTED = {
-    ("allegro", "Cnr"): "3.6 %, 0.8 %", ("bd", "Cnr"): "3.2 %, 0.2 %",
-    ("bd2", "Cnr"): "3.2 %, 0.2 %", ("plane", "Cnr"): "9.3 %, 2.5 %",
-    ("supra", "Cnr"): "3.9 %, 0.1 %", ("supra0", "Cnr"): "4.4 %, 0.6 %",
+    ("allegro", "Cnr"): "3.6 %, 0.8 %", ("bd", "Cnr"): "3.4 %, 0.4 %",
+    ("bd2", "Cnr"): "3.5 %, 0.5 %", ("plane", "Cnr"): "9.3 %, 2.5 %",
+    ("supra", "Cnr"): "4.7 %, 1.0 %", ("supra0", "Cnr"): "4.4 %, 0.6 %",
     ("plane", "spiral"): "26.5 %, 4.1 %",
     ("plane", "CYb"): "4.9 %, 2.0 % (AVL's run case adds CDo 0.00835, -CDo in C_Yb)",
-    ("bd", "Cnb"): "4.0 %, 2.1 %", ("bd2", "Cnb"): "4.1 %, 2.2 %",
-    ("bd", "spiral"): "5.7 %, 0.7 %", ("bd2", "spiral"): "6.0 %, 1.0 %",
+    ("bd2", "Cnb"): "3.1 %, 1.1 %",
+    ("bd", "spiral"): "6.3 %, 1.4 %", ("bd2", "spiral"): "6.3 %, 1.3 %",
 }
 KNOWN = {(n, f, False): r for (n, f), r in LIKE.items()}
 KNOWN.update({(n, f, True): r for (n, f), r in LIKE.items()})
 KNOWN.update({(n, f, True): f"{SECTION_DRAG} (as imported, like with like: {r})"
               for (n, f), r in AS_IMPORTED.items()})
+KNOWN[("supra", "spiral", False)] = BODY_SPIRAL
 
 
 WORK = tempfile.TemporaryDirectory(prefix="avl-samples-")

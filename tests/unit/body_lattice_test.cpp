@@ -7,6 +7,7 @@
 
 #include "airplane/aero/aero.hpp"
 #include "airplane/aero/body.hpp"
+#include "support/rectangular_wing.hpp"
 #include "support/test_support.hpp"
 
 namespace airplane::test {
@@ -15,8 +16,7 @@ namespace {
 constexpr double pi = std::numbers::pi;
 
 // A [[body]] from its stations and radii (m), the nose at the datum's x = x_nose on its axis.
-std::string round_body(const std::vector<double>& s, const std::vector<double>& r,
-                       double x_nose) {
+std::string round_body(const std::vector<double>& s, const std::vector<double>& r, double x_nose) {
   return fmt::format(
       "\n[[body]]\nname = \"hull\"\nnose_m = [{}, 0, 0]\nlength_m = {:.17g}\nstation_m = "
       "[{:.17g}]\nradius_m = [{:.17g}]\n",
@@ -113,9 +113,10 @@ TEST(BodyLattice, TheSourcesOfAParaboloidNoseAgainstTheClosedForm) {
   const Airframe af = three_masses_and(round_body(s, r, 1.0));
   const Body& b = af.bodies.at(0);
   const Vec3 nose(1.0, 0.0, 0.0), joint(-1.0, 0.0, 0.0), tail(-2.0, 0.0, 0.0);
-  for (const Vec3& p : {Vec3(0.0, 0.9, 0.0), Vec3(1.5, 0.2, -0.3), Vec3(-1.0, 0.0, 0.6),
-                        Vec3(-3.0, 0.5, 0.5)}) {
-    const Vec3 exact = u * pi * k * (line_source(nose, joint, p) - 2.0 * line_source(joint, tail, p));
+  for (const Vec3& p :
+       {Vec3(0.0, 0.9, 0.0), Vec3(1.5, 0.2, -0.3), Vec3(-1.0, 0.0, 0.6), Vec3(-3.0, 0.5, 0.5)}) {
+    const Vec3 exact =
+        u * pi * k * (line_source(nose, joint, p) - 2.0 * line_source(joint, tail, p));
     const Vec3 got = induced(b, p, Vec3(u, 0.0, 0.0));
     EXPECT_NEAR((got - exact).norm(), 0.0, 1e-6 * exact.norm()) << p.transpose();
     EXPECT_GT(exact.norm(), 0.1);
@@ -127,9 +128,8 @@ TEST(BodyLattice, TheBodyAloneLoadsStayItsOwn) {
   // same wrench with either aerodynamics.
   const std::string body = capped_cylinder(0.5, 8.0, 0.5);
   const Airframe strip = three_masses_and(body);
-  const Airframe lattice =
-      inline_airframe("[model]\naerodynamics = \"vortex-lattice\"\n" +
-                      std::string(three_point_masses) + body);
+  const Airframe lattice = inline_airframe("[model]\naerodynamics = \"vortex-lattice\"\n" +
+                                           std::string(three_point_masses) + body);
   const Vec3 v(40.0, 3.0, 2.0), w(0.1, 0.05, -0.1);
   const Wrench a = aero_wrench(strip, v, w, 1.2), c = aero_wrench(lattice, v, w, 1.2);
   EXPECT_TRUE(near_all(a.F_b, c.F_b, 1e-12, 1e-12));
@@ -140,23 +140,9 @@ TEST(BodyLattice, TheBodyAloneLoadsStayItsOwn) {
 // height z (m, below the datum), 40 equal lattice strips a side, with or without a capped
 // cylinder of diameter D along the datum's x axis, in the vortex lattice.
 Airframe wing_and_body(double z, double D, bool body) {
-  const std::string wing = fmt::format(R"(
-[model]
-aerodynamics = "vortex-lattice"
-[[airfoil]]
-name = "flat"
-naca = "0012"
-[[surface]]
-name = "wing"
-role = "wing"
-root_m = [0, 0, {}]
-span_m = 10
-area_m2 = 12.5
-lattice_strips = 40
-lattice_spacing = "equal"
-airfoil = "flat"
-)",
-                                       z);
+  const std::string wing =
+      "[model]\naerodynamics = \"vortex-lattice\"\n" +
+      rectangular_wing(z, "lattice_strips = 40\nlattice_spacing = \"equal\"\n");
   return inline_airframe(wing + std::string(three_point_masses) +
                          (body ? capped_cylinder(0.5 * D, 8.0, 0.25) : std::string()));
 }

@@ -12,6 +12,7 @@
 
 #include "airplane/aero/aero.hpp"
 #include "airplane/io/model_file.hpp"
+#include "support/rectangular_wing.hpp"
 #include "support/test_support.hpp"
 
 namespace airplane::test {
@@ -122,22 +123,7 @@ TEST(Body, FrictionDragAlongTheFlowAtItsCentroid) {
 }
 
 // A rectangular wing of 10 m span and 12.5 m^2 whose root is at height z (m, below the datum).
-std::string wing_at(double z) {
-  return fmt::format(R"(
-[[airfoil]]
-name = "flat"
-naca = "0012"
-[[surface]]
-name = "wing"
-role = "wing"
-root_m = [0, 0, {}]
-span_m = 10
-area_m2 = 12.5
-strips = 4
-airfoil = "flat"
-)",
-                     z);
-}
+std::string wing_at(double z) { return rectangular_wing(z, "strips = 4\n"); }
 
 // That wing at height z through an 8 m ellipsoid of diameter d along the datum's x axis: DATCOM's
 // Delta C_l_beta = 1.2 sqrt(A) (z_w / b) (2 D / b), positive (destabilising) for a low wing.
