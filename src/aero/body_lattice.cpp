@@ -118,8 +118,8 @@ Mat36 body_onset(const Body& body, const Vec3& r_b) {
     // Doublets (cross-flow): p = 2 pi (C_y W_y y + C_z W_z z), W the air's cross-flow and
     // C_y = h (a + h) / 2, C_z = a (a + h) / 2 the far-field doublets of the ellipse moving
     // across either semi-axis (R^2 for a circle).
-    const Mat3 c = (pi * h * (a + h)) * s.y * s.y.transpose() +
-                   (pi * a * (a + h)) * s.z * s.z.transpose();
+    const Mat3 c =
+        (pi * h * (a + h)) * s.y * s.y.transpose() + (pi * a * (a + h)) * s.z * s.z.transpose();
     const Kernels k = segment_kernels(s, r_b, floor);
     v.noalias() += k.source * sigma;
     v.noalias() += k.doublet * (c * air);

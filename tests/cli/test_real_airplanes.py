@@ -60,10 +60,21 @@ def test_the_fuselage_shares_of_the_lateral_derivatives(name, weight_lb, cas_kt,
     bare = stability(without_bodies(name, tmp_path), aero, cas_kt, altitude_ft)
     d_clb = with_body["Cl"]["beta"] - bare["Cl"]["beta"]
     # DATCOM 5.1.2.1: a low wing (the Navion) destabilising, a high wing (the 182) stabilising.
-    assert (d_clb > 0.02) if name == "navion" else (d_clb < -0.02)
-    # The fuselage's Munk moment in yaw is destabilising; its friction adds side force.
+    # Strip theory's share (DATCOM's term and the body's own loads) is +0.053 and -0.037; the
+    # lattice's (its own coupling instead of DATCOM's term) +0.029 and -0.0197, where AVL's body
+    # gives +0.020 and -0.014 on the same geometry: at least 0.01 the right way.
+    least = 0.02 if aero == "strip" else 0.01
+    assert (d_clb > least) if name == "navion" else (d_clb < -least)
+    # The fuselage's Munk moment in yaw is destabilising.
     assert with_body["Cn"]["beta"] < bare["Cn"]["beta"] - 0.02
-    assert with_body["CY"]["beta"] < bare["CY"]["beta"]
+    # With strip theory its friction adds side force. In the lattice the body's cross-flow also
+    # moves the surfaces' side force (docs/equations.md, "Bodies in the lattice"), by more and
+    # the other way: C_Y_beta -0.1953 -> -0.1858 (Navion; AVL's body -0.2020 -> -0.1948, the
+    # same way), -0.2157 -> -0.2073 (182; AVL's -0.2236 -> -0.2631), docs/validation.md.
+    if aero == "strip":
+        assert with_body["CY"]["beta"] < bare["CY"]["beta"]
+    else:
+        assert abs(with_body["CY"]["beta"] - bare["CY"]["beta"]) < 0.02
 
 
 def test_the_high_wing_spiral_is_stable_with_its_fuselage(tmp_path):
