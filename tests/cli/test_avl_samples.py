@@ -49,10 +49,6 @@ SECTION_DRAG = ("our import gives sections without CDCL (all of these) the NACA 
                 "c_d about 0.008, AVL none: the strips' drag changes with yaw and roll rate "
                 "(Delta C_nr about -c_d/3) and the glide's drag; without it (the like-with-like "
                 "test) this figure is within")
-BODY = ("the fuselage's share of C_ma: AVL's BODY adds {avl_body:+} (-0.4875 without it, "
-        "-0.4609 with), ours {ours_body:+} (supra0 against supra): AVL couples its body's "
-        "sources and doublets with the lattice, ours adds the body's own slender-body loads "
-        "and no wing-body interference in pitch (docs/equations.md, 'Bodies')")
 CONTROLS_FIXED = ("AVL's MODE holds the trimmed controls' share of the loads fixed as the "
                   "speed changes: its circulation is GAM_U (V, Omega) + GAM_D delta with GAM_D "
                   "solved at the current velocity (asetup.f), and its velocity derivatives are "
@@ -69,11 +65,17 @@ APPARENT_LAYOUT = ("AVL's apparent mass (amass.f, APPGET) keeps only the transla
                    "docs/validation.md): {avl_layout} from AVL's")
 LIKE = {
     ("allegro", "short_period"): APPARENT_LAYOUT.format(avl_layout="-10.84 +- 4.73i, 0.1 %"),
+    # With the body in the lattice (bd, bd2, supra have a BODY) these moved from 4.98-4.99 %
+    # to 5.1-5.3 % (ours -11.38 +- 3.54i against -10.99 +- 4.03i on bd): the same cause, AVL's
+    # apparent-mass layout, which brings all seven short periods within 0.1-0.8 %.
+    ("bd", "short_period"): APPARENT_LAYOUT.format(avl_layout="within 0.1-0.8 % on all seven"),
+    ("bd2", "short_period"): APPARENT_LAYOUT.format(avl_layout="within 0.1-0.8 % on all seven"),
+    ("supra", "short_period"): APPARENT_LAYOUT.format(
+        avl_layout="within 0.1-0.8 % on all seven"),
     ("plane", "Cnb"): "NOT EXPLAINED (cause not found): 0.03192 against 0.03099 (3.0 %, "
     "just outside); a lead, not confirmed: with the fin's root moved 0.1 ft up, off the "
     "stab's plane, AVL's C_nb moves by -1.1 %, ours by -2.8 % (as imported): the fin-stab "
     "junction",
-    ("supra", "Cma"): BODY.format(avl_body=0.0266, ours_body=0.0117),
     ("allegro", "phugoid"): CONTROLS_FIXED.format(scaled="-0.120 +- 1.073i",
                                                   ours="-0.130 +- 1.076i"),
     ("plane", "phugoid"): CONTROLS_FIXED.format(scaled="-0.043 +- 0.672i",
@@ -88,6 +90,7 @@ LIKE = {
 # As imported, the figures the sections' drag moves outside (within in the like-with-like run).
 AS_IMPORTED = {
     ("plane", "Cnr"): "9.3 %, 2.5 %", ("supra", "Cnr"): "3.9 %, 0.2 %",
+    ("bd2", "Cnr"): "3.03 %, 0.5 %",
     ("supra0", "Cnr"): "3.7 %, 0.0 %", ("plane", "spiral"): "26.5 %, 4.1 %",
     ("plane", "CYb"): "4.9 %, 2.0 % (AVL's run case adds CDo 0.00835, -CDo in C_Yb)",
     ("allegro", "spiral"): "5.6 %, 0.2 %", ("supergee", "spiral"): "9.0 %, 1.9 %",
