@@ -681,6 +681,8 @@ std::vector<LatticeSurface> lattice_surfaces(const AirframeSpec& spec, Airframe&
   for (std::size_t k = 0; k < spec.surfaces.size(); ++k) {
     const SurfaceSpec& s = spec.surfaces[k];
     LatticeSurface l;
+    l.name = s.name;
+    l.where = s.where;
     l.component = s.component > 0 ? s.component : -1;
     if (s.sectioned()) {
       // The sections' strips (the strip theory's, unless lattice_strips redistributes them),

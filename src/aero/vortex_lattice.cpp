@@ -275,7 +275,13 @@ namespace {
 
 // A degenerate lattice is bad input: which surface holds the element of the smallest pivot
 // (the row the elimination found dependent on the others), and why such a matrix comes about.
-InputError singular_lattice(const VortexLattice& L,
+// A surface in a message: the spec's name when it has one.
+std::string surface_label(const std::vector<LatticeSurface>& surfaces, std::size_t k) {
+  return surfaces[k].name.empty() ? fmt::format("lattice surface {}", k + 1)
+                                  : fmt::format("surface '{}'", surfaces[k].name);
+}
+
+InputError singular_lattice(const VortexLattice& L, const std::vector<LatticeSurface>& surfaces,
                             const Eigen::PartialPivLU<Eigen::Ref<Eigen::MatrixXd>>& lu,
                             double rcond) {
   const Eigen::VectorXd pivots = lu.matrixLU().diagonal().cwiseAbs();
@@ -286,15 +292,25 @@ InputError singular_lattice(const VortexLattice& L,
   Eigen::Index row = 0;
   for (Eigen::Index i = 0; i < indices.size(); ++i)
     if (indices[i] == k) row = i;
-  const int strip = L.element_strip[static_cast<std::size_t>(row)];
-  const int surface = L.strip_surface[static_cast<std::size_t>(strip)];
+  int surface =
+      L.strip_surface[static_cast<std::size_t>(L.element_strip[static_cast<std::size_t>(row)])];
+  // The surface of the most degenerate element (bound leg against its strip's chord) when one
+  // is degenerate (under 1e-3): the cause, where the smallest pivot may fall on a neighbour's.
+  double worst = 1e-3;
+  for (std::size_t e = 0; e < L.elements(); ++e) {
+    const std::size_t j = static_cast<std::size_t>(L.element_strip[e]);
+    const double ratio = L.leg_b[e].norm() / L.strip_chord[j];
+    if (ratio < worst) worst = ratio, surface = L.strip_surface[j];
+  }
+  const std::size_t owner = static_cast<std::size_t>(surface);
   return InputError(
-      {}, fmt::format("lattice surface {}: the vortex lattice's influence matrix is singular "
-                      "(reciprocal condition number {:.3g}, below 1e-14): its elements are "
-                      "degenerate, e.g. a span or chord far smaller than the other (a span of "
-                      "millimetres on a chord of metres), or two surfaces that coincide; give "
-                      "the surface a plausible size or fly it with --aero strip",
-                      surface + 1, rcond));
+      surfaces[owner].where,
+      fmt::format("{}: the vortex lattice's influence matrix is singular "
+                  "(reciprocal condition number {:.3g}, below 1e-14): its elements are "
+                  "degenerate, e.g. a span or chord far smaller than the other (a span of "
+                  "millimetres on a chord of metres), or two surfaces that coincide; give "
+                  "the surface a plausible size or fly it with --aero strip",
+                  surface_label(surfaces, owner), rcond));
 }
 
 }  // namespace
@@ -305,7 +321,7 @@ VortexLattice build_lattice(const std::vector<LatticeSurface>& surfaces,
   std::vector<Vec3> t1s, t2s;  // per element, the unit vectors across its bound leg
   for (std::size_t si = 0; si < surfaces.size(); ++si) {
     const LatticeSurface& s = surfaces[si];
-    const std::string owner = fmt::format("lattice surface {}", si + 1);
+    const std::string owner = surface_label(surfaces, si);
     const bool given = !s.given_strips.empty();
     const int strips = given ? static_cast<int>(s.given_strips.size()) : s.strips;
     if (strips < 1 || s.chordwise < 1)
@@ -460,7 +476,7 @@ VortexLattice build_lattice(const std::vector<LatticeSurface>& surfaces,
   const Eigen::PartialPivLU<Eigen::Ref<Eigen::MatrixXd>> lu(A);
   const double rcond = lu.rcond();
   if (!(std::abs(lu.determinant()) > 0.0) || !std::isfinite(rcond) || rcond < 1e-14)
-    throw singular_lattice(L, lu, rcond);
+    throw singular_lattice(L, surfaces, lu, rcond);
   R = lu.solve(R).eval();  // Gamma per unit x (first 6 columns) and per unit u (S columns)
   const auto G = R.leftCols(6);
   const auto H = R.rightCols(S);

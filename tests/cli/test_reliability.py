@@ -200,7 +200,9 @@ def test_a_singular_lattice_is_bad_input_naming_the_surface():
     assert r.returncode in (1, 2), r.stderr
     assert "internal error" not in r.stderr
     if r.returncode == 2:
-        assert "singular" in r.stderr and "lattice surface" in r.stderr
+        # The surface by its name, at its place in the model file.
+        assert "singular" in r.stderr and "surface 'wing'" in r.stderr, r.stderr
+        assert "cessna150.toml:" in r.stderr, r.stderr
 
 
 # ---- 9. Smaller ---------------------------------------------------------------------------

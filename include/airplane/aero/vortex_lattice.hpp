@@ -63,6 +63,8 @@ struct LatticeStrip {
 /// the chord and normal axes are the same along the span (no twist) — unless `given_strips`
 /// lists its strips one by one.
 struct LatticeSurface {
+  std::string name;               ///< the spec's surface, for messages (empty: "lattice surface K")
+  SourceLocation where;           ///< its place in its file
   Vec3 root_qc_b = Vec3::Zero();  ///< m, quarter-chord point of the root section
   Vec3 tip_qc_b = Vec3::UnitY();  ///< m, quarter-chord point of the (right) tip section
   double root_chord = 1.0;        ///< m
